@@ -111,6 +111,8 @@ class PumaIK:
             self.k0,
             1.0 / (2.0 * self.a2 * self.rho),
         )
+        #: The same constants, public (the compiled kernels' copy).
+        self.constants = self._consts
         self.lower = description.limits.lower.tolist()
         self.upper = description.limits.upper.tolist()
 

@@ -8,6 +8,7 @@ Euclidean norm of the component-wise differences, each wrapped to [−π, π).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -20,12 +21,23 @@ _TWO_PI = 2.0 * math.pi
 
 #: Largest accepted magnitude of a ``near`` element [rad] (larger is refused as corrupt).
 MAX_NEAR = 1.0e3
+_array = np.array
+_empty = np.empty
+_F64 = np.float64
 # Expansion order of the four arm branches in solve_near, by the closest branch first.
 _ORDERS = ((0, 1, 2, 3), (1, 0, 2, 3), (2, 0, 1, 3), (3, 0, 1, 2))
 
 
 class NearestIK(PumaIK):
-    """:class:`PumaIK` plus :meth:`solve_near`."""
+    """:class:`PumaIK` plus :meth:`solve_near`.
+
+    The common path (regular shoulder, elbow and wrist) runs compiled
+    (:mod:`controllers.kernels.ik_kernel`, ≈ 1.5 µs from lists instead of ≈ 3 µs), the rest in
+    Python; with the kernels off (``FORCEGUARD_KERNELS=0``) everything runs in Python.
+    """
+
+    _kernel: Any = None  # the compiled path: None until loaded, False when off
+    _c: Any = None
 
     def solve_near(self, pose: list[float], near: list[float], checked: bool = True) -> list[float]:
         """The solution nearest ``near`` in wrapped distance, expressed as near + Δ (Δ wrapped).
@@ -47,38 +59,69 @@ class NearestIK(PumaIK):
         Raises:
             UnreachablePose: If the pose is out of reach.
         """
-        PI, TWO, atan2, sqrt = _PI, _TWO_PI, math.atan2, math.sqrt
+        if checked:
+            self._check(pose, near)
+        kern = self._kernel
+        if kern is None:
+            kern = self._load_kernel()
+        if kern is not False and len(pose) == 16 and len(near) == 6:
+            out = _empty(6)
+            if kern(self._c, _array(pose, _F64), _array(near, _F64), out) == 0:
+                sol: list[float] = out.tolist()
+                return sol
+        return self._solve_near_py(pose, near)
+
+    def _load_kernel(self) -> Any:
+        """The compiled common path (:mod:`controllers.kernels.ik_kernel`), or False if off."""
+        from controllers.kernels import jit  # lazy: `import controllers` loads no numba
+
+        kern: Any = False
+        if jit.ENABLED:
+            from controllers.kernels.ik_kernel import ik_near_flat
+
+            kern = ik_near_flat
+            self._c = np.array(self.constants)
+        self._kernel = kern
+        return kern
+
+    def _check(self, pose: list[float], near: list[float]) -> None:
+        """The input checks of :meth:`solve_near` (InputError naming ``T`` or ``near``)."""
         r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz, w0, w1, w2, w3 = pose
         n0, n1, n2, n3, n4, n5 = near
-        if checked:
-            # the pose checks of checks.pose_flat, inlined (this is the hot path)
-            tol = ROTATION_TOL
-            if not (
-                px - px == 0.0
-                and py - py == 0.0
-                and pz - pz == 0.0
-                and w0 == 0.0
-                and w1 == 0.0
-                and w2 == 0.0
-                and w3 == 1.0
-                and -tol <= r00 * r00 + r10 * r10 + r20 * r20 - 1.0 <= tol
-                and -tol <= r01 * r01 + r11 * r11 + r21 * r21 - 1.0 <= tol
-                and -tol <= r00 * r01 + r10 * r11 + r20 * r21 <= tol
-                and -tol <= r10 * r21 - r20 * r11 - r02 <= tol
-                and -tol <= r20 * r01 - r00 * r21 - r12 <= tol
-                and -tol <= r00 * r11 - r10 * r01 - r22 <= tol
-            ):
-                pose_flat(np.array(pose).reshape(4, 4), "T")  # raises with the details
-            B = MAX_NEAR
-            if not (
-                -B <= n0 <= B
-                and -B <= n1 <= B
-                and -B <= n2 <= B
-                and -B <= n3 <= B
-                and -B <= n4 <= B
-                and -B <= n5 <= B
-            ):
-                raise InputError("near", f"has an element that is not finite or exceeds {B:g}")
+        # the pose checks of checks.pose_flat, inlined (this is the hot path)
+        tol = ROTATION_TOL
+        if not (
+            px - px == 0.0
+            and py - py == 0.0
+            and pz - pz == 0.0
+            and w0 == 0.0
+            and w1 == 0.0
+            and w2 == 0.0
+            and w3 == 1.0
+            and -tol <= r00 * r00 + r10 * r10 + r20 * r20 - 1.0 <= tol
+            and -tol <= r01 * r01 + r11 * r11 + r21 * r21 - 1.0 <= tol
+            and -tol <= r00 * r01 + r10 * r11 + r20 * r21 <= tol
+            and -tol <= r10 * r21 - r20 * r11 - r02 <= tol
+            and -tol <= r20 * r01 - r00 * r21 - r12 <= tol
+            and -tol <= r00 * r11 - r10 * r01 - r22 <= tol
+        ):
+            pose_flat(np.array(pose).reshape(4, 4), "T")  # raises with the details
+        B = MAX_NEAR
+        if not (
+            -B <= n0 <= B
+            and -B <= n1 <= B
+            and -B <= n2 <= B
+            and -B <= n3 <= B
+            and -B <= n4 <= B
+            and -B <= n5 <= B
+        ):
+            raise InputError("near", f"has an element that is not finite or exceeds {B:g}")
+
+    def _solve_near_py(self, pose: list[float], near: list[float]) -> list[float]:
+        """:meth:`solve_near` in Python, on checked inputs (the general path, and the reference)."""
+        PI, TWO, atan2, sqrt = _PI, _TWO_PI, math.atan2, math.sqrt
+        r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz = pose[:12]
+        n0, n1, n2, n3, n4, n5 = near
         t, sg, D, d1, a2, rho, cb, sb, k0, inv = self._consts
         wx = px - t * r02
         wy = py - t * r12

@@ -253,6 +253,15 @@ class Puma560:
         return list(sol)
 
     @property
+    def ik_constants(self) -> FloatArray:
+        """The closed-form IK's constants, shape (10,), for the compiled kernels.
+
+        (t, σ, D, d1, a2, ρ, cos β, sin β, k0, 1/(2 a2 ρ)): see
+        :mod:`controllers.kernels.ik_kernel`. A new array.
+        """
+        return np.array(self._ik.constants)
+
+    @property
     def ik_near_solver(self) -> Callable[[list[float], list[float], bool], list[float]]:
         """The uncached nearest-solution solver behind :meth:`ik_near_list`.
 

@@ -10,6 +10,9 @@ from controllers.schemes.laws import ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.schemes.servo import SchemeBase, measured, target_pose
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
+_array = np.array
+_empty = np.empty
+
 
 class AdmittanceController(SchemeBase):
     """Admittance control: a PID force compensator shifts the reference, a joint PD tracks it.
@@ -43,9 +46,15 @@ class AdmittanceController(SchemeBase):
         super().__init__(robot, cfg.pd, law if law is not None else ModifiedLaw(robot))
         self._config = cfg
         self._predictor = ForcePredictor(cfg.force_prediction)
-        self._integral = [0.0, 0.0, 0.0]  # k_i ∫E dt [m]
-        self._e_filt = [0.0, 0.0, 0.0]  # first-order filtered E [N]
-        self._first = True
+        # state shared with the compiled step: (k_i ∫E dt [m], filtered E [N], first-step flag)
+        self._st = np.zeros(7)
+        self._integral = self._st[0:3]  # views
+        self._e_filt = self._st[3:6]
+        self._st[6] = 1.0
+        self._setup_kernel(
+            "admittance_step",
+            (cfg.kp, cfg.ki, cfg.kd, cfg.tau_d, cfg.max_offset, cfg.max_force_error),
+        )
 
     @property
     def config(self) -> AdmittanceConfig:
@@ -70,11 +79,36 @@ class AdmittanceController(SchemeBase):
         dt = self._dt(state.t)
         fdl = reference.wrench.tolist()
         lim = cfg.max_offset
-        integral, filt = self._integral, self._e_filt
-        first = self._first
-        self._first = False
         terms = self._update_terms(state)
-        wl = self._predictor.update(state.t, wrench.stamp, terms.T, wl)  # delay compensation
+        wp = self._predictor.update(state.t, wrench.stamp, terms.T, wl)  # delay compensation
+        kern = self._kern
+        if kern is not None:
+            tau = _empty(6)
+            if not kern(
+                self._prm,
+                self._st,
+                state.q,
+                state.dq,
+                terms.M,
+                terms.nle,
+                terms.J,
+                terms.T,
+                wrench.vector if wp is wl else _array(wp),
+                reference.position,
+                reference.rotation,
+                reference.velocity,
+                reference.wrench,
+                dt,
+                self._qref,
+                tau,
+            ):
+                self._kernel_done()
+                return tau
+            self.compiled_fallbacks += 1
+        wl = wp
+        integral, filt = self._integral, self._e_filt
+        first = self._st[6] != 0.0
+        self._st[6] = 0.0
         p = reference.position.tolist()  # becomes X_ref = X_D + X_C
         a = dt / (cfg.tau_d + dt) if dt > 0.0 else 0.0
         e_max, kp, kd, ki_dt = cfg.max_force_error, cfg.kp, cfg.kd, cfg.ki * dt
@@ -106,9 +140,8 @@ class AdmittanceController(SchemeBase):
         """Clear the integral and the derivative filter."""
         self._reset_base()
         self._predictor.reset()
-        self._integral = [0.0, 0.0, 0.0]
-        self._e_filt = [0.0, 0.0, 0.0]
-        self._first = True
+        self._st[:] = 0.0
+        self._st[6] = 1.0
 
 
 __all__ = ["AdmittanceController"]

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from controllers.schemes.configs import HybridConfig
 from controllers.schemes.force_prediction import ForcePredictor
 from controllers.schemes.laws import ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.schemes.servo import SchemeBase, measured, target_pose
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
+
+_array = np.array
+_empty = np.empty
 
 
 class HybridController(SchemeBase):
@@ -58,11 +63,24 @@ class HybridController(SchemeBase):
         self._ones = [1.0] * len(self._force_list)
         self._fd_last: list[float] = []  # F_D of the last step and its (norm, direction)
         self._n_u: tuple[float, list[float]] = (0.0, self._ones)
-        self._integral = [0.0, 0.0, 0.0]  # k_i ∫E dt [N]
-        self._in_contact = False
-        self._below = 0.0  # time the force has been below the threshold in contact [s]
-        #: How many times contact was lost (and the approach mode resumed) since reset.
-        self.contact_losses = 0
+        # state shared with the compiled step: k_i ∫E dt [N] (3), the in-contact flag, the
+        # time the force has been below the threshold in contact [s], the contact losses
+        self._st = np.zeros(6)
+        self._integral = self._st[0:3]  # a view
+        axes = tuple(1.0 if a else 0.0 for a in cfg.force_axes)
+        self._setup_kernel(
+            "hybrid_step",
+            (
+                *axes,
+                cfg.kp,
+                cfg.ki,
+                cfg.max_integral,
+                cfg.contact_threshold,
+                cfg.contact_loss_time,
+                cfg.contact_loss_distance,
+                cfg.approach_depth,
+            ),
+        )
 
     @property
     def config(self) -> HybridConfig:
@@ -72,7 +90,12 @@ class HybridController(SchemeBase):
     @property
     def in_contact(self) -> bool:
         """Whether the controller is in contact (force control active)."""
-        return self._in_contact
+        return bool(self._st[3] != 0.0)
+
+    @property
+    def contact_losses(self) -> int:
+        """How many times contact was lost (and the approach mode resumed) since reset."""
+        return int(self._st[5])
 
     def compute(
         self, state: RobotState, reference: CartesianReference, wrench: Wrench
@@ -87,7 +110,33 @@ class HybridController(SchemeBase):
         dt = self._dt(state.t)
         terms = self._update_terms(state)
         # Force on the tool (the tool applies f = −w), delay-compensated.
-        wl = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
+        wp = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
+        kern = self._kern
+        if kern is not None:
+            tau = _empty(6)
+            if not kern(
+                self._prm,
+                self._st,
+                state.q,
+                state.dq,
+                terms.M,
+                terms.nle,
+                terms.J,
+                terms.T,
+                wrench.vector if wp is wl else _array(wp),
+                reference.position,
+                reference.rotation,
+                reference.velocity,
+                reference.wrench,
+                dt,
+                self._qref,
+                tau,
+            ):
+                self._kernel_done()
+                return tau
+            self.compiled_fallbacks += 1
+        wl = wp
+        st = self._st
         fdl = reference.wrench.tolist()
         fidx = self._force_list
         # Contact = the applied force along F_D's direction (on the force axes) exceeds the
@@ -108,28 +157,28 @@ class HybridController(SchemeBase):
         touching = s > cfg.contact_threshold
         X = terms.T.ravel().tolist()  # the measured pose, 16 floats
         p = reference.position.tolist()
-        if not self._in_contact:
+        if st[3] == 0.0:
             if touching:
-                self._in_contact = True
-                self._below = 0.0
+                st[3] = 1.0
+                st[4] = 0.0
         else:
             # Knocked off: how far the tool has retreated from X_D against F_D's direction.
             back = 0.0
             for i, ui in zip(fidx, u, strict=True):
                 back += (p[i] - X[4 * i + 3]) * ui
             if touching or back <= cfg.contact_loss_distance:
-                self._below = 0.0
+                st[4] = 0.0
             else:
                 # Contact lost (no force for contact_loss_time, tool off the surface): back
                 # to the approach mode, as the force axes have no position restoring term.
-                self._below += dt
-                if self._below >= cfg.contact_loss_time:
-                    self._in_contact = False
-                    self._below = 0.0
-                    self._integral = [0.0, 0.0, 0.0]
-                    self.contact_losses += 1
+                st[4] += dt
+                if st[4] >= cfg.contact_loss_time:
+                    st[3] = 0.0
+                    st[4] = 0.0
+                    self._integral[:] = 0.0
+                    st[5] += 1.0
         ff = self._pd.contact_feedforward
-        if not self._in_contact:
+        if st[3] == 0.0:
             # Pure position control; the target lies approach_depth beyond X_D along F_D.
             for i, ui in zip(fidx, u, strict=True):
                 p[i] += cfg.approach_depth * ui
@@ -160,10 +209,7 @@ class HybridController(SchemeBase):
         """Back to pure position control; clear the force integral."""
         self._reset_base()
         self._predictor.reset()
-        self._integral = [0.0, 0.0, 0.0]
-        self._in_contact = False
-        self._below = 0.0
-        self.contact_losses = 0
+        self._st[:] = 0.0
 
 
 __all__ = ["HybridController"]

@@ -10,6 +10,9 @@ from controllers.schemes.laws import ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.schemes.servo import SchemeBase, measured, target_pose
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
+_array = np.array
+_empty = np.empty
+
 
 class ImpedanceController(SchemeBase):
     """Impedance control: a target impedance shapes the reference, a joint PD tracks it.
@@ -49,8 +52,11 @@ class ImpedanceController(SchemeBase):
         self._inv_m = 1.0 / cfg.mass
         self._k_over_m = cfg.omega_n**2
         self._d_over_m = 2.0 * cfg.zeta * cfg.omega_n
-        self._e = [0.0, 0.0, 0.0]  # X_I − X_D [m]
-        self._de = [0.0, 0.0, 0.0]  # Ẋ_I − Ẋ_D [m/s]
+        # the filter state, shared with the compiled step: (X_I − X_D [m], Ẋ_I − Ẋ_D [m/s])
+        self._st = np.zeros(6)
+        self._e = self._st[0:3]  # views
+        self._de = self._st[3:6]
+        self._setup_kernel("impedance_step", (self._inv_m, self._d_over_m, self._k_over_m))
 
     @property
     def config(self) -> ImpedanceConfig:
@@ -74,7 +80,31 @@ class ImpedanceController(SchemeBase):
         dt = self._dt(state.t)
         terms = self._update_terms(state)
         # Force on the tool = −F, delay-compensated.
-        wl = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
+        wp = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
+        kern = self._kern
+        if kern is not None:
+            tau = _empty(6)
+            if not kern(
+                self._prm,
+                self._st,
+                state.q,
+                state.dq,
+                terms.M,
+                terms.nle,
+                terms.J,
+                terms.T,
+                wrench.vector if wp is wl else _array(wp),
+                reference.position,
+                reference.rotation,
+                reference.velocity,
+                dt,
+                self._qref,
+                tau,
+            ):
+                self._kernel_done()
+                return tau
+            self.compiled_fallbacks += 1
+        wl = wp
         e, de = self._e, self._de
         if dt > 0.0:
             inv_m, d, k = self._inv_m, self._d_over_m, self._k_over_m
@@ -95,8 +125,7 @@ class ImpedanceController(SchemeBase):
         """Return the impedance filter to X_I = X_D, Ẋ_I = Ẋ_D."""
         self._reset_base()
         self._predictor.reset()
-        self._e = [0.0, 0.0, 0.0]
-        self._de = [0.0, 0.0, 0.0]
+        self._st[:] = 0.0
 
 
 __all__ = ["ImpedanceController"]

@@ -234,6 +234,25 @@ class ModifiedLaw:
             hi = np.asarray(limits.upper, dtype=np.float64).tolist()
             self._bounds = (*lo, *hi)
 
+    @property
+    def bounds(self) -> tuple[float, ...] | None:
+        """The model's joint limits as (*lower, *upper) [rad], or None."""
+        return self._bounds
+
+    @property
+    def ik_constants(self) -> FloatArray | None:
+        """The model's closed-form IK constants for the compiled step, or None.
+
+        ``robot.ik_constants`` (``controllers.Puma560``); None for a model without them, which
+        then always takes the Python path.
+        """
+        c = getattr(self._robot, "ik_constants", None)
+        return None if c is None else np.asarray(c, dtype=np.float64)
+
+    def remember(self, q_ref: FloatArray) -> None:
+        """Keep ``q_ref`` (6,) [rad] as the last reachable target (after a compiled step)."""
+        self._last = q_ref.tolist()
+
     def _ik_near_arrays(self, pose: list[float], near: list[float]) -> list[float]:
         """``ik_near_list`` through the protocol's ``ik`` (a model without the list method)."""
         sol: list[float] = (

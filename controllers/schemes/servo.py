@@ -24,8 +24,9 @@ from typing import Any
 import numpy as np
 
 from controllers.errors import InputError
+from controllers.kernels.params import servo_params
 from controllers.schemes.configs import JointPDConfig
-from controllers.schemes.laws import ErrorLaw, SchemeRobot
+from controllers.schemes.laws import CustomaryLaw, ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
 
@@ -162,6 +163,11 @@ class ModelTerms:
         self.J: FloatArray = np.eye(6)
         self.T: FloatArray = np.eye(4)
 
+    @property
+    def fast(self) -> bool:
+        """Whether the terms come from direct Pinocchio calls (a ``pinocchio_model``)."""
+        return self._fast
+
     def update(self, q: FloatArray, dq: FloatArray) -> None:
         """Evaluate every term at (θ, θ̇) [rad, rad/s] (checked finite by the caller)."""
         self.q = q
@@ -204,6 +210,77 @@ class SchemeBase:
         self._step_terms: ModelTerms | None = None
         self._cartesian = bool(law.cartesian)
         self._f6 = np.zeros(6)  # scratch [f; 0] of the J^T f feed-forward
+        # the compiled step (controllers.kernels.scheme_kernels), set up by the family
+        self._kern: Any = None
+        self._kern_name = ""
+        self._kern_family: tuple[float, ...] = ()
+        self._prm: FloatArray = np.zeros(0)
+        self._qref = np.zeros(6)  # the compiled step's IK(X_ref) (modified law)
+        self._modified = False
+        #: Steps the compiled step handed to the Python path (singular, boundary, out of
+        #: limits), since construction.
+        self.compiled_fallbacks = 0
+
+    def _setup_kernel(self, name: str, family: tuple[float, ...]) -> None:
+        """Use the compiled step ``name`` of :mod:`controllers.kernels.scheme_kernels`.
+
+        Only for the two laws of this package on a model with Pinocchio terms and (modified
+        law) the closed-form IK's constants; otherwise, or with ``FORCEGUARD_KERNELS=0``, the
+        Python path runs every step.
+        """
+        self._kern_name, self._kern_family = name, family
+        self.use_compiled(True)
+
+    def use_compiled(self, on: bool) -> bool:
+        """Switch the compiled step on (where available) or off; returns whether it is on.
+
+        Both paths compute the same step to round-off (checked by the tests); off, every step
+        runs the Python code (the reference, and the general path the compiled step falls
+        back to for singular, boundary and out-of-limit cases).
+        """
+        self._kern = None
+        law = self.law
+        if not on or not self._kern_name or not self._terms.fast:
+            return False
+        if type(law) is ModifiedLaw:
+            consts = law.ik_constants
+            if consts is None:
+                return False
+            bounds = law.bounds
+        elif type(law) is CustomaryLaw:
+            consts, bounds = None, None
+        else:
+            return False
+        from controllers.kernels import jit  # lazy: `import controllers` loads no numba
+
+        if not jit.ENABLED:
+            return False
+        from controllers.kernels import scheme_kernels
+
+        pd = self._pd
+        self._prm = servo_params(
+            modified=type(law) is ModifiedLaw,
+            bounds=bounds,
+            ik_constants=consts,
+            omega_n=pd.omega_n,
+            zeta=pd.zeta,
+            contact_feedforward=pd.contact_feedforward,
+            family=self._kern_family,
+        )
+        self._modified = type(law) is ModifiedLaw
+        self._kern = getattr(scheme_kernels, self._kern_name)
+        return True
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the compiled step is in use (see :meth:`use_compiled`)."""
+        return self._kern is not None
+
+    def _kernel_done(self) -> None:
+        """After a compiled step: the modified law remembers its last reachable target."""
+        if self._modified:
+            law: Any = self.law  # a ModifiedLaw (checked in use_compiled)
+            law.remember(self._qref)
 
     @property
     def name(self) -> str:

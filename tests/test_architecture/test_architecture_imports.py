@@ -12,7 +12,7 @@ import sys
 
 import pytest
 
-PHYSICS_AND_RUNTIME = ("mujoco", "pinocchio", "controllers", "monitors", "sim")
+PHYSICS_AND_RUNTIME = ("mujoco", "pinocchio", "numba", "controllers", "monitors", "sim")
 
 
 def _loaded_after(code: str, names: tuple[str, ...]) -> dict[str, bool]:
@@ -39,6 +39,14 @@ def test_safety_and_all_its_modules_load_no_physics_nor_runtime_package() -> Non
 @pytest.mark.parametrize("package", ["controllers", "monitors"])
 def test_runtime_packages_load_no_mujoco(package: str) -> None:
     loaded = _loaded_after(f"import {package}", ("mujoco", "sim", "safety", "pydantic"))
+    assert not any(loaded.values()), loaded
+
+
+@pytest.mark.parametrize("package", ["controllers", "monitors"])
+def test_importing_a_runtime_package_compiles_nothing(package: str) -> None:
+    # numba (the compiled kernels of controllers.kernels) is loaded by the first controller
+    # or IK call, never by the import: `import controllers` stays cheap.
+    loaded = _loaded_after(f"import {package}", ("numba", "controllers.kernels.jit"))
     assert not any(loaded.values()), loaded
 
 

@@ -157,11 +157,14 @@ sequences = st.lists(step, min_size=2, max_size=6)
     steps=sequences,
     force=st.sampled_from([0.0, 15.0]),
     lose=st.booleans(),
+    compiled=st.booleans(),
 )
 def test_fast_schemes_equal_the_reference_over_random_sequences(
-    scheme: str, steps: list, force: float, lose: bool
+    scheme: str, steps: list, force: float, lose: bool, compiled: bool
 ) -> None:
     fast = make_scheme(scheme, Puma560())
+    # both paths: the compiled step (controllers.kernels) and the Python code
+    assert fast.use_compiled(compiled) == compiled
     ref_ctrl = Reference(Puma560(), scheme)
     for k, (dq_n, q_n, dp, dr, v, fx, change) in enumerate(steps):
         fd = force + 5.0 * change  # the set-point sometimes changes between steps

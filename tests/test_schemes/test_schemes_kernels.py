@@ -1,0 +1,186 @@
+"""The compiled kernels (controllers.kernels) against the Python code they stand in for.
+
+Each kernel covers the common case and hands anything else back to the Python path with a
+status; these tests check that the compiled answers equal the Python ones (to round-off: the
+kernels evaluate the same formulas, only summation order and the 6×6 elimination differ), that
+the rare cases are handed back rather than answered, and that the switch works.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from controllers import Puma560, RobotState, Wrench
+from controllers.kernels import jit
+from controllers.robot.ik import WRIST_SINGULAR_EPS
+from controllers.schemes import SCHEMES, make_scheme
+from controllers.schemes.rotation import so3_exp, so3_log
+from controllers.types import CartesianReference
+
+pytestmark = pytest.mark.skipif(not jit.ENABLED, reason="compiled kernels are switched off")
+
+# Same formulas in the same order for the IK: equal to a few ulps of angles ≤ 10³ rad [rad].
+IK_ATOL = 1e-12
+# Torques: the elimination differs from LAPACK's, |τ| ≲ 10³ N·m, cond J ≲ 10³ here [N·m], [-].
+TORQUE_ATOL = 1e-8
+TORQUE_RTOL = 1e-9
+Q_REG = np.array([0.0, 0.80, -3.42, 0.0, 1.04, 0.0])  # the wall task's neighbourhood
+
+angles = st.floats(-math.pi, math.pi, allow_nan=False)
+joint_vec = st.tuples(*[angles] * 6).map(np.array)
+unit = st.floats(-1.0, 1.0, allow_nan=False)
+
+
+def test_the_kernels_wrist_threshold_is_the_solvers() -> None:
+    from controllers.kernels import ik_kernel
+
+    assert ik_kernel._WRIST_EPS == WRIST_SINGULAR_EPS
+
+
+@given(q=joint_vec, dn=st.tuples(*[unit] * 6).map(np.array), scale=st.sampled_from([0.0, 0.1, 3.0]))
+def test_compiled_ik_equals_the_python_solver(q: np.ndarray, dn: np.ndarray, scale: float) -> None:
+    robot = Puma560()
+    solver = robot._ik
+    pose = robot.fk(q).ravel().tolist()
+    near = (q + scale * dn).tolist()
+    expected = solver._solve_near_py(pose, near)
+    got = solver.solve_near(pose, near)
+    np.testing.assert_allclose(got, expected, atol=IK_ATOL, rtol=0.0)
+
+
+@pytest.mark.parametrize("q5", [0.0, 1e-12, -1e-11])
+def test_compiled_ik_hands_the_wrist_singularity_to_python(q5: float) -> None:
+    from controllers.kernels.ik_kernel import GENERAL, ik_near_flat
+
+    robot = Puma560()
+    q = np.array([0.1, 0.7, -3.0, 0.4, q5, -0.2])
+    pose = robot.fk(q).ravel()
+    out = np.full(6, 7.0)
+    assert ik_near_flat(np.array(robot.ik_constants), pose, q, out) == GENERAL
+    # and the model's answer (Python general path) keeps q4 from near, as documented
+    sol = robot.ik(robot.fk(q), near=q)
+    np.testing.assert_allclose(robot.fk(sol), robot.fk(q), atol=1e-9, rtol=0.0)
+
+
+def test_compiled_ik_hands_unreachable_and_boundary_poses_to_python() -> None:
+    from controllers.kernels.ik_kernel import GENERAL, ik_near_flat
+
+    robot = Puma560()
+    T = robot.fk(Q_REG)
+    T[:3, 3] *= 10.0  # far out of reach
+    out = np.zeros(6)
+    assert ik_near_flat(np.array(robot.ik_constants), T.ravel(), Q_REG, out) == GENERAL
+
+
+@given(axis=st.tuples(unit, unit, unit), angle=st.floats(0.0, math.pi, allow_nan=False))
+def test_compiled_so3_log_equals_python(axis: tuple[float, float, float], angle: float) -> None:
+    from controllers.kernels.servo_kernel import so3_log as so3_log_compiled
+
+    a = np.array(axis)
+    n = float(np.linalg.norm(a))
+    a = a / n if n > 1e-6 else np.array([1.0, 0.0, 0.0])
+    R = so3_exp(angle * a)
+    expected = so3_log(R.tolist())
+    got = so3_log_compiled(*R.ravel().tolist())
+    # same formula per branch; near π the axis comes from square roots (≈ 1e-8 rad there)
+    np.testing.assert_allclose(got, expected, atol=1e-9, rtol=0.0)
+
+
+@given(q=joint_vec, b=st.tuples(*[unit] * 6).map(np.array))
+def test_compiled_solve_equals_lapack(q: np.ndarray, b: np.ndarray) -> None:
+    from controllers.kernels.servo_kernel import solve6
+
+    J = Puma560().jacobian(q)
+    x, A = np.zeros(6), np.zeros((6, 7))
+    ok = solve6(J, b, x, A)
+    if np.linalg.cond(J) > 1e8:  # near-singular: either answer may be refused
+        return
+    assert ok
+    expected = np.linalg.solve(J, b)
+    np.testing.assert_allclose(x, expected, atol=1e-9 * max(1.0, float(np.abs(expected).max())))
+
+
+def test_compiled_solve_refuses_a_singular_matrix() -> None:
+    from controllers.kernels.servo_kernel import solve6
+
+    J = np.eye(6)
+    J[5] = J[4]
+    assert not solve6(J, np.ones(6), np.zeros(6), np.zeros((6, 7)))
+
+
+def _run_pair(
+    scheme: str, qs: list[np.ndarray], fx: list[float]
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """Torques of the compiled and the Python path over one sequence, and the fallbacks."""
+    robot = Puma560()
+    a, b = make_scheme(scheme, robot), make_scheme(scheme, Puma560())
+    assert a.compiled and not b.use_compiled(False)
+    ta, tb = [], []
+    for k, (q, f) in enumerate(zip(qs, fx, strict=True)):
+        T = robot.fk(Q_REG)
+        ref = CartesianReference(
+            T[:3, 3] + np.array([0.01, 0.0, 0.0]), T[:3, :3], wrench=np.array([15.0, 0, 0, 0, 0, 0])
+        )
+        state = RobotState(k * 1e-3, q, np.full(6, 0.05))
+        w = Wrench(np.array([f, 0.5, -0.3, 0.0, 0.0, 0.0]), k * 1e-3)
+        ta.append(a.compute(state, ref, w))
+        tb.append(b.compute(state, ref, w))
+    return np.array(ta), np.array(tb), a.compiled_fallbacks
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_singular_and_out_of_limit_steps_fall_back_to_the_same_torque(scheme: str) -> None:
+    # q5 = 0 (wrist singular: IK general path, J singular), a joint beyond its limit, then
+    # regular steps again: the compiled controller must match the Python one throughout,
+    # including the filter/integral state it carries across the fallback steps.
+    lim = Puma560().limits
+    beyond = Q_REG.copy()
+    beyond[0] = float(lim.upper[0]) + 0.05
+    sing = Q_REG.copy()
+    sing[4] = 0.0
+    qs = [Q_REG, Q_REG + 0.01, sing, beyond, Q_REG + 0.02, Q_REG + 0.03]
+    fx = [0.0, -20.0, -18.0, -16.0, -15.0, 0.0]  # contact made, kept, then lost
+    ta, tb, fallbacks = _run_pair(scheme, qs, fx)
+    assert 1 <= fallbacks < len(qs)  # the singular J at least; the regular steps compiled
+    assert np.all(np.isfinite(ta))
+    np.testing.assert_allclose(ta, tb, atol=TORQUE_ATOL, rtol=TORQUE_RTOL)
+
+
+def test_the_switch_turns_the_kernels_off_without_loading_numba() -> None:
+    code = (
+        "import sys\n"
+        "from controllers import Puma560, make_scheme\n"
+        "c = make_scheme('modified-hybrid', Puma560())\n"
+        "Puma560().ik(Puma560().fk([0, .8, -3.4, 0, 1, 0]), near=[0, .8, -3.4, 0, 1, 0])\n"
+        "print(c.compiled, 'numba' in sys.modules)\n"
+    )
+    env = dict(os.environ, FORCEGUARD_KERNELS="0")
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=env,
+        timeout=120,
+    )
+    assert done.stdout.split() == ["False", "False"]
+
+
+def test_a_user_law_takes_the_python_path() -> None:
+    from controllers.schemes.impedance import ImpedanceController
+    from controllers.schemes.laws import ModifiedLaw
+
+    class MyLaw(ModifiedLaw):
+        pass
+
+    robot = Puma560()
+    assert not ImpedanceController(robot, law=MyLaw(robot)).compiled
+    assert ImpedanceController(robot, law=ModifiedLaw(robot)).compiled
