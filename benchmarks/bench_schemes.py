@@ -5,9 +5,10 @@ Usage: ``python benchmarks/bench_schemes.py [--json] [--repeat N] [--control-per
 Method: the nominal task is run once per scheme (5.5 s) and its 5500 cycles' inputs (state,
 reference, wrench) are recorded; ``compute`` is then timed replaying that sequence in order
 (fresh controller, ``--repeat`` replays, per-call median of the replays' means, and the median
-of individual calls from ``perf_counter_ns``). Replaying distinct inputs matters: the robot
-model caches its last IK answer, so timing one repeated input measures the cache (≈ 1 µs
-instead of ≈ 3 µs per ``ik(near)``).
+of individual calls from ``perf_counter_ns``), for the compiled step (the default) and, side by
+side in the same repeats, the Python path (``use_compiled(False)``). Replaying distinct inputs
+matters: the robot model caches its last IK answer, so timing one repeated input measures the
+cache, not the solver.
 
 Real-time factor (RTF) = simulated s / wall s of :func:`sim.loop.simulate` on each scheme's
 nominal circle task (5.5 s simulated, no hooks, trace recorded), at the stated control period
@@ -108,6 +109,7 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         "modified hybrid's torques",
     }
     compute: dict[str, float] = {}
+    compute_py: dict[str, float] = {}
     loop: dict[str, float] = {}
     loop_cpu: dict[str, float] = {}
     per_call: dict[str, float] = {}
@@ -115,14 +117,23 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         task = make_task(scheme)
         ctrl = make_scheme(scheme, robot)
         inputs = _record(plant, scheme, task)
-        means = []
+        means, means_py = [], []
         for _ in range(repeat):
-            compute_ = make_scheme(scheme, robot).compute
-            t_start = time.perf_counter()
-            for s, r, w in inputs:
-                compute_(s, r, w)
-            means.append((time.perf_counter() - t_start) / len(inputs) * 1e6)
+            # the compiled step (the default) and the Python path, side by side; one call
+            # first, so that loading the compiled code from its cache is not timed
+            for on, acc in ((True, means), (False, means_py)):
+                c_ = make_scheme(scheme, robot)
+                c_.use_compiled(on)
+                c_.compute(*inputs[0])
+                c_.reset()
+                compute_ = c_.compute
+                t_start = time.perf_counter()
+                for s, r, w in inputs:
+                    compute_(s, r, w)
+                acc.append((time.perf_counter() - t_start) / len(inputs) * 1e6)
         c = make_scheme(scheme, robot)
+        c.compute(*inputs[0])
+        c.reset()
         ns = time.perf_counter_ns
         calls = []
         for s, r, w in inputs:
@@ -130,6 +141,7 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
             c.compute(s, r, w)
             calls.append(ns() - t0)
         compute[scheme] = statistics.median(means)
+        compute_py[scheme] = statistics.median(means_py)
         per_call[scheme] = statistics.median(calls) / 1e3
         loop[scheme], loop_cpu[scheme] = _loop_rtf(plant, ctrl, task, repeat)
     task = make_task("modified-hybrid")
@@ -149,6 +161,9 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         "nonlinear_effects": _median_us(lambda: robot.nonlinear_effects(q, dq), 5000, repeat),
         "ik_near (cached)": _median_us(lambda: robot.ik(T, near=q), 5000, repeat),
         "ik_near solve": _median_us(lambda: robot._ik.solve_near(pose, ql), 5000, repeat),
+        "ik_near solve (Python)": _median_us(
+            lambda: robot._ik._solve_near_py(pose, ql), 5000, repeat
+        ),
         "scheme model terms": _median_us(lambda: terms.update(q, dq), 5000, repeat),
         "task.reference": _median_us(lambda: ref(2.0), 5000, repeat),
     }
@@ -170,6 +185,7 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
     model_us["plant.state"] = _median_us(plant.state, 5000, repeat)
     model_us["plant.wrench"] = _median_us(plant.wrench, 5000, repeat)
     out["compute_median_us"] = compute
+    out["compute_python_path_median_us"] = compute_py
     out["compute_per_call_median_us"] = per_call
     out["real_time_factor"] = loop
     out["real_time_factor_cpu"] = loop_cpu
@@ -192,12 +208,20 @@ def main(argv: list[str] | None = None) -> int:
         f"load average {r['load_average_1min']:.2f}"
     )
     print(f"RTF: {r['rtf_for']}")
-    print(f"{'scheme':<22} {'compute µs':>11} {'per call µs':>12} {'RTF ×':>8} {'cpu RTF ×':>10}")
+    print(
+        f"{'scheme':<22} {'compute µs':>11} {'per call µs':>12} {'Python µs':>10} "
+        f"{'RTF ×':>8} {'cpu RTF ×':>10}"
+    )
     rtf, cpu = r["real_time_factor"], r["real_time_factor_cpu"]
     for s in (*SCHEMES, "bare plant"):
         c = r["compute_median_us"].get(s)  # type: ignore[attr-defined]
         pc = r["compute_per_call_median_us"].get(s)  # type: ignore[attr-defined]
-        cs = f"{c:>11.1f} {pc:>12.1f}" if c is not None else f"{'-':>11} {'-':>12}"
+        py = r["compute_python_path_median_us"].get(s)  # type: ignore[attr-defined]
+        cs = (
+            f"{c:>11.1f} {pc:>12.1f} {py:>10.1f}"
+            if c is not None
+            else f"{'-':>11} {'-':>12} {'-':>10}"
+        )
         print(f"{s:<22} {cs} {rtf[s]:>8.1f} {cpu[s]:>10.1f}")  # type: ignore[index]
     print(
         "model per call [µs]: " + ", ".join(f"{k} {v:.2f}" for k, v in r["model_median_us"].items())

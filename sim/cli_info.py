@@ -99,7 +99,19 @@ def summary(params: str = "classic", tool_offset: float = DEFAULT_TOOL_OFFSET) -
             "branch": str(robot.branch_of(q)),
         },
         "ik_solutions": solutions,
+        "compiled_kernels": _kernels(),
     }
+
+
+def _kernels() -> str:
+    """Whether the controllers' compiled hot path is in use, and with which numba."""
+    from controllers.kernels import jit
+
+    if not jit.ENABLED:
+        return "off (pure Python: FORCEGUARD_KERNELS=0 or numba missing)"
+    import numba
+
+    return f"on (numba {numba.__version__}; FORCEGUARD_KERNELS=0 turns them off)"
 
 
 def _text(info: dict[str, Any]) -> str:
@@ -132,13 +144,14 @@ def _text(info: dict[str, Any]) -> str:
         "",
         f"its {len(info['ik_solutions'])} closed-form IK solutions [°]:",
     ]
+    tail = [f"compiled kernels (controllers.kernels): {info['compiled_kernels']}"]
     for s in info["ik_solutions"]:
         q = "  ".join(f"{v:+8.2f}" for v in s["q_deg"])
         ok = "within limits" if s["within_limits"] else "outside limits"
         lines.append(
             f"  {s['config']}  {s['branch']:<17s} {q}   FK residual {s['fk_residual']:.1e}  {ok}"
         )
-    return "\n".join(lines)
+    return "\n".join([*lines, "", *tail])
 
 
 def run(args: argparse.Namespace) -> int:

@@ -11,7 +11,8 @@ Arguments shared by the three: ``prm`` (parameters, :mod:`controllers.kernels.se
 layout), ``st``, the measured ``q``/``dq`` (6,), this step's model terms ``M`` (6, 6), ``nle``
 (6,), ``J`` (6, 6), ``T`` (4, 4), the delay-compensated wrench on the tool ``w`` (6,), the
 reference position ``pref`` (3,), rotation ``Rref`` (3, 3), twist ``vref`` (6,), the time
-step ``dt`` [s], and ``tau`` (6,) for the torque.
+step ``dt`` [s], and ``tau`` (6,) for the torque; ``fd`` is the reference wrench F_D (its
+first three elements are the force set-point [N]).
 """
 
 from __future__ import annotations
@@ -39,11 +40,15 @@ def impedance_step(
     pref: FloatArray,
     Rref: FloatArray,
     vref: FloatArray,
+    fd: FloatArray,
     dt: float,
     qref: FloatArray,
     tau: FloatArray,
 ) -> int:
     """Impedance (``ImpedanceController.compute``); family prm: 1/m, 2ζω, ω² of eq. 4.
+
+    ``fd`` (the reference wrench) is not used: impedance control has no force set-point (the
+    argument keeps the three steps' signatures equal).
 
     ``st`` = (e, ė): X_I − X_D [m] and its rate [m/s], 6 floats.
     """

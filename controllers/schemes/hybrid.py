@@ -12,9 +12,6 @@ from controllers.schemes.laws import ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.schemes.servo import SchemeBase, measured, target_pose
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
-_array = np.array
-_empty = np.empty
-
 
 class HybridController(SchemeBase):
     """Hybrid control: PD on the position subspace, PI on the force subspace, τ = τ_p + τ_f.
@@ -111,30 +108,10 @@ class HybridController(SchemeBase):
         terms = self._update_terms(state)
         # Force on the tool (the tool applies f = −w), delay-compensated.
         wp = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
-        kern = self._kern
-        if kern is not None:
-            tau = _empty(6)
-            if not kern(
-                self._prm,
-                self._st,
-                state.q,
-                state.dq,
-                terms.M,
-                terms.nle,
-                terms.J,
-                terms.T,
-                wrench.vector if wp is wl else _array(wp),
-                reference.position,
-                reference.rotation,
-                reference.velocity,
-                reference.wrench,
-                dt,
-                self._qref,
-                tau,
-            ):
-                self._kernel_done()
+        if self._kern is not None:
+            tau = self._compiled(state, reference, wrench.vector if wp is wl else wp, dt)
+            if tau is not None:
                 return tau
-            self.compiled_fallbacks += 1
         wl = wp
         st = self._st
         fdl = reference.wrench.tolist()

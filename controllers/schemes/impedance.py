@@ -10,9 +10,6 @@ from controllers.schemes.laws import ErrorLaw, ModifiedLaw, SchemeRobot
 from controllers.schemes.servo import SchemeBase, measured, target_pose
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
-_array = np.array
-_empty = np.empty
-
 
 class ImpedanceController(SchemeBase):
     """Impedance control: a target impedance shapes the reference, a joint PD tracks it.
@@ -81,29 +78,10 @@ class ImpedanceController(SchemeBase):
         terms = self._update_terms(state)
         # Force on the tool = −F, delay-compensated.
         wp = self._predictor.update(state.t, wrench.stamp, terms.T, wl)
-        kern = self._kern
-        if kern is not None:
-            tau = _empty(6)
-            if not kern(
-                self._prm,
-                self._st,
-                state.q,
-                state.dq,
-                terms.M,
-                terms.nle,
-                terms.J,
-                terms.T,
-                wrench.vector if wp is wl else _array(wp),
-                reference.position,
-                reference.rotation,
-                reference.velocity,
-                dt,
-                self._qref,
-                tau,
-            ):
-                self._kernel_done()
+        if self._kern is not None:
+            tau = self._compiled(state, reference, wrench.vector if wp is wl else wp, dt)
+            if tau is not None:
                 return tau
-            self.compiled_fallbacks += 1
         wl = wp
         e, de = self._e, self._de
         if dt > 0.0:

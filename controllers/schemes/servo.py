@@ -86,6 +86,8 @@ def _find_solve1() -> Any:
 
 _solve1 = _find_solve1()
 _array = np.array
+_empty = np.empty
+_NDARRAY = np.ndarray
 
 
 def solve(J: FloatArray, b: FloatArray) -> FloatArray:
@@ -215,6 +217,7 @@ class SchemeBase:
         self._kern_name = ""
         self._kern_family: tuple[float, ...] = ()
         self._prm: FloatArray = np.zeros(0)
+        self._st: FloatArray = np.zeros(0)  # the family's state (the family sets it)
         self._qref = np.zeros(6)  # the compiled step's IK(X_ref) (modified law)
         self._modified = False
         #: Steps the compiled step handed to the Python path (singular, boundary, out of
@@ -276,11 +279,51 @@ class SchemeBase:
         """Whether the compiled step is in use (see :meth:`use_compiled`)."""
         return self._kern is not None
 
-    def _kernel_done(self) -> None:
-        """After a compiled step: the modified law remembers its last reachable target."""
+    def _compiled(
+        self,
+        state: RobotState,
+        reference: CartesianReference,
+        w: FloatArray | list[float],
+        dt: float,
+    ) -> FloatArray | None:
+        """The compiled step after the shared preamble, or None when it hands back.
+
+        Args:
+            state: This step's state (its model terms are in ``self._terms``).
+            reference: This step's reference.
+            w: The (delay-compensated) wrench on the tool, 6 floats [N, N·m].
+            dt: Time step [s].
+
+        Returns:
+            The torque, or None: then the Python path computes the step from the same state
+            (the compiled step changes nothing when it hands back).
+        """
+        terms = self._terms
+        tau = _empty(6)
+        if self._kern(
+            self._prm,
+            self._st,
+            state.q,
+            state.dq,
+            terms.M,
+            terms.nle,
+            terms.J,
+            terms.T,
+            w if type(w) is _NDARRAY else _array(w),
+            reference.position,
+            reference.rotation,
+            reference.velocity,
+            reference.wrench,
+            dt,
+            self._qref,
+            tau,
+        ):
+            self.compiled_fallbacks += 1
+            return None
         if self._modified:
             law: Any = self.law  # a ModifiedLaw (checked in use_compiled)
             law.remember(self._qref)
+        return tau
 
     @property
     def name(self) -> str:
