@@ -29,6 +29,8 @@ _TWO_PI = 2.0 * math.pi
 # controllers.robot.ik.WRIST_SINGULAR_EPS (kept equal by a test; importing it here would
 # import the Python solver into every compiled module's globals)
 _WRIST_EPS = 1e-10
+# controllers.robot.ik_near.MAX_NEAR (kept equal by a test)
+_MAX_NEAR = 1.0e3
 
 
 @njit
@@ -55,7 +57,8 @@ def ik_near(
         px: Position x of the pose [m].
         py: Position y [m].
         pz: Position z [m].
-        near: Joint vector the solution is nearest to, shape (6,) [rad], finite.
+        near: Joint vector the solution is nearest to, shape (6,) [rad]; a non-finite
+            element or one beyond ±MAX_NEAR, like a non-finite position, gives GENERAL.
         out: Where the solution is written, shape (6,) [rad].
 
     Returns:
@@ -68,7 +71,11 @@ def ik_near(
     t, sg, D, d1, a2, rho = c[0], c[1], c[2], c[3], c[4], c[5]
     cb, sb, k0, inv = c[6], c[7], c[8], c[9]
     for i in range(6):
+        if not -_MAX_NEAR <= near[i] <= _MAX_NEAR:
+            return GENERAL  # not finite or corrupt: the Python path raises InputError
         out[i] = near[i]  # as the Python solver's best_q = near (no branch better than inf)
+    if not (px - px == 0.0 and py - py == 0.0 and pz - pz == 0.0):
+        return GENERAL
     wx = px - t * r02
     wy = py - t * r12
     wz = pz - t * r22 - d1

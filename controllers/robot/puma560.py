@@ -30,6 +30,9 @@ from controllers.types import FloatArray
 _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
 _array = np.array
+_empty = np.empty
+_SHAPE6 = (6,)
+_SHAPE33 = (3, 3)
 _MAX_FLOAT = sys.float_info.max  # ddq: any finite value
 
 
@@ -251,6 +254,54 @@ class Puma560:
         # copies: the caller may reuse its lists, and the cache must not change with them
         self._near_pose, self._near_q, self._near_sol = pose[:], near[:], sol
         return list(sol)
+
+    def ik_near_reference(
+        self, rotation: FloatArray, position: FloatArray, near: FloatArray
+    ) -> list[float]:
+        """``ik(T, near=near)`` for T = [rotation, position; 0, 1], as 6 floats [rad].
+
+        For a pose whose rotation is already known to be one (a
+        :class:`~controllers.types.CartesianReference`'s, checked when it was built): the
+        compiled solver is called on the arrays directly, without building or checking a
+        16-float pose. Not cached.
+
+        Args:
+            rotation: (3, 3) float64, a rotation matrix (not checked again).
+            position: (3,) [m].
+            near: (6,) float64 [rad].
+
+        Raises:
+            UnreachablePose: If no configuration reaches the pose.
+            InputError: If ``position`` or ``near`` is not finite, or ``near`` is corrupt.
+        """
+        kern = self._ik_ref_kernel
+        if kern is None:
+            kern = self._load_ik_ref_kernel()
+        if kern is not False and near.shape == _SHAPE6 and rotation.shape == _SHAPE33:
+            out = _empty(6)
+            px, py, pz = position.tolist()
+            if kern(self._ik_c, rotation, px, py, pz, near, out) == 0:
+                sol: list[float] = out.tolist()
+                return sol
+        pose = np.eye(4)
+        pose[:3, :3] = rotation
+        pose[:3, 3] = position
+        return self.ik_near_list(pose.ravel().tolist(), np.asarray(near, dtype=float).tolist())
+
+    _ik_ref_kernel: Any = None  # the compiled solver: None until loaded, False when off
+    _ik_c: Any = None
+
+    def _load_ik_ref_kernel(self) -> Any:
+        from controllers.kernels import jit  # lazy: `import controllers` loads no numba
+
+        kern: Any = False
+        if jit.ENABLED:
+            from controllers.kernels.ik_kernel import ik_near
+
+            kern = ik_near
+            self._ik_c = np.array(self._ik.constants)
+        self._ik_ref_kernel = kern
+        return kern
 
     @property
     def ik_constants(self) -> FloatArray:

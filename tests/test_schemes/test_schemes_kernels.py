@@ -39,10 +39,39 @@ joint_vec = st.tuples(*[angles] * 6).map(np.array)
 unit = st.floats(-1.0, 1.0, allow_nan=False)
 
 
-def test_the_kernels_wrist_threshold_is_the_solvers() -> None:
+def test_the_kernels_thresholds_are_the_solvers() -> None:
     from controllers.kernels import ik_kernel
+    from controllers.robot.ik_near import MAX_NEAR
 
     assert ik_kernel._WRIST_EPS == WRIST_SINGULAR_EPS
+    assert ik_kernel._MAX_NEAR == MAX_NEAR
+
+
+@given(q=joint_vec, dn=st.tuples(*[unit] * 6).map(np.array))
+def test_ik_near_reference_equals_ik_near(q: np.ndarray, dn: np.ndarray) -> None:
+    robot = Puma560()
+    T = robot.fk(q)
+    near = q + 0.2 * dn
+    got = robot.ik_near_reference(T[:3, :3], T[:3, 3], near)
+    np.testing.assert_allclose(got, robot.ik(T, near=near), atol=IK_ATOL, rtol=0.0)
+
+
+@pytest.mark.parametrize(
+    ("position", "near", "error"),
+    [
+        ([10.0, 0.0, 0.0], Q_REG, "UnreachablePose"),
+        ([math.nan, 0.0, 0.0], Q_REG, "InputError"),
+        (None, np.full(6, math.inf), "InputError"),
+        (None, np.full(6, 2e3), "InputError"),
+    ],
+)
+def test_ik_near_reference_refuses_bad_input_like_ik(position, near, error) -> None:  # type: ignore[no-untyped-def]
+    robot = Puma560()
+    T = robot.fk(Q_REG)
+    p = T[:3, 3] if position is None else np.array(position)
+    with pytest.raises(Exception) as info:
+        robot.ik_near_reference(T[:3, :3], p, np.asarray(near, dtype=float))
+    assert type(info.value).__name__ == error
 
 
 @given(q=joint_vec, dn=st.tuples(*[unit] * 6).map(np.array), scale=st.sampled_from([0.0, 0.1, 3.0]))
