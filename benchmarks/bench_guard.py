@@ -10,11 +10,16 @@ side by side, alternating repeats, fresh objects each repeat — through
 (c) the same with ``independent_model=True`` (the guard's own FK/Jacobian/RNEA),
 
 and reports per-step medians [µs], the guard's overhead (b − a) and the ratio b/a. The split of
-(b) comes from one more, instrumented replay: the controller's ``compute`` inside the guard,
-the observation (``ObservationBuilder.assemble``), the monitors (every ``quick`` of the step
-together) and the rest (the guard's bookkeeping: input conversion, escalation, the torque
-check) = the instrumented step minus those three (the instrumentation adds ≈ 0.1 µs per timed
-part). Each monitor's own ``quick`` median on the recorded observations is listed too.
+(b) comes from one more, instrumented replay: the controller's ``compute`` inside the guard
+(slower than alone, (a): the guard's work between two calls evicts the controller's data and
+code from the CPU caches — that difference is part of the overhead), the observation
+(``ObservationBuilder.assemble``), the monitors (``MonitorRunner.run``: the pass screen and
+every other monitor's ``quick``) and the rest (the guard's bookkeeping: input conversion,
+escalation, the torque check) = the instrumented step minus those three (the instrumentation
+adds ≈ 0.1 µs per timed part). Each monitor's own ``quick`` median on the recorded
+observations is listed too, and ``pass_screen``: the one call that stands for the stateless
+monitors' ``quick`` in the guard (:class:`monitors.screen.PassScreen`; the guard calls only
+the other monitors' ``quick``).
 Acceptance (issue #4): (b) ≤ 30 µs median.
 
 Usage::
@@ -88,39 +93,34 @@ def _split(scheme: str, robot: Any, inputs: Inputs, steps: int) -> dict[str, flo
     acc: dict[str, list[float]] = {"controller": [], "observation": [], "monitors": []}
 
     def timed(key: str, fn: Callable[..., Any]) -> Callable[..., Any]:
+        times = acc[key]
+
         def run(*args: Any) -> Any:
             t0 = clock()
             out = fn(*args)
-            acc[key].append((clock() - t0) * 1e-3)
-            del acc[key][:-steps]
+            times.append(clock() - t0)  # [ns] (converted and cut to the last steps below)
             return out
 
         return run
 
     g.controller.compute = timed("controller", g.controller.compute)  # type: ignore[method-assign]
     g._builder.assemble = timed("observation", g._builder.assemble)  # type: ignore[method-assign]
-    quicks = list(g._quicks)
-
-    def all_quicks(obs: Any) -> None:
-        out = [q(obs) for q in quicks]
-        assert out.count(None) == len(out), out  # nominal: every monitor passes
-        return None
-
-    # the step's quick() calls timed as one part; the others' slots return "pass"
-    g._quicks = [timed("monitors", all_quicks)] + [lambda obs: None] * (len(quicks) - 1)
+    g._runner.run = timed("monitors", g._runner.run)  # type: ignore[method-assign]
     total = per_step_us(g.compute, inputs, steps)
-    parts = {k: statistics.median(v) for k, v in acc.items()}
+    assert not g.events and g.safe_state == 0, g.events[:3]  # nominal: no trip, still RUN
+    parts = {k: statistics.median(v[-steps:]) * 1e-3 for k, v in acc.items()}
     parts["instrumented_step"] = statistics.median(total)
     parts["rest"] = parts["instrumented_step"] - sum(parts[k] for k in acc)
     return parts
 
 
 def _per_monitor(scheme: str, robot: Any, inputs: Inputs, steps: int) -> dict[str, float]:
-    """Each default monitor's ``quick`` alone on the recorded observations [µs]."""
+    """Each default monitor's ``quick`` alone, and the pass screen, on recorded inputs [µs]."""
     import numpy as np
 
     from controllers.schemes import make_scheme
     from monitors import ObservationBuilder, default_monitors
+    from monitors.screen import PassScreen
 
     b = ObservationBuilder(robot, 1e-3)
     ctl = make_scheme(scheme, robot)
@@ -138,6 +138,13 @@ def _per_monitor(scheme: str, robot: Any, inputs: Inputs, steps: int) -> dict[st
             m.quick(o)  # type: ignore[attr-defined]
             ts.append((clock() - t0) * 1e-3)
         out[m.monitor_id] = statistics.median(ts)
+    # what the guard calls instead of the stateless monitors' quick: their pass tests at once
+    screen, ts = PassScreen(default_monitors(robot)), []
+    for o in obs[-steps:]:
+        t0 = clock()
+        screen(o)
+        ts.append((clock() - t0) * 1e-3)
+    out["pass_screen"] = statistics.median(ts)
     return out
 
 

@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from monitors.base import (
     PASS,
     MonitorBase,
@@ -81,8 +79,8 @@ class CartesianErrorConfig:
 class CartesianErrorMonitor(MonitorBase):
     """SF-CART-ERROR: position and orientation error of the tool against the reference.
 
-    The orientation error is the angle of R_refᵀ·R, θ = acos((tr(R_refᵀR) − 1)/2).
-    Latency: 1 cycle.
+    The errors are the observation's (``position_error``, and ``orientation_error``, the
+    angle of R_refᵀ·R, θ = acos((tr(R_refᵀR) − 1)/2)). Latency: 1 cycle.
     """
 
     monitor_id = "cartesian_error"
@@ -91,40 +89,24 @@ class CartesianErrorMonitor(MonitorBase):
     def __init__(self, config: CartesianErrorConfig | None = None) -> None:
         self.config = config or CartesianErrorConfig()
         c = self.config
+        # the pass thresholds (the errors themselves are the observation's)
         self._quick_position = c.max_position - c.position_tolerance
-        # angle ≤ θ_pass ⇐ cos ≥ cos(θ_pass) + 1e-12 (acos is decreasing; the margin covers
-        # its round-off, so that quick() never passes what check() does not)
-        self._quick_cos = math.cos(c.max_orientation - c.orientation_tolerance) + 1e-12
+        self._quick_angle = c.max_orientation - c.orientation_tolerance
 
     def quick(self, obs: Observation) -> Verdict | None:
         """:meth:`check` for the guard's fast path (``None``: a pass)."""
-        r = obs.reference.position.tolist()
-        p = obs.tool_position
-        e0, e1, e2 = r[0] - p[0], r[1] - p[1], r[2] - p[2]
-        if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) <= self._quick_position:
-            (a0, a1, a2), (a3, a4, a5), (a6, a7, a8) = obs.reference.rotation.tolist()
-            (b0, b1, b2), (b3, b4, b5), (b6, b7, b8) = obs.tool_rotation.tolist()
-            trace = (
-                a0 * b0 + a1 * b1 + a2 * b2 + a3 * b3 + a4 * b4 + a5 * b5 + a6 * b6 + a7 * b7
-                + a8 * b8
-            )  # fmt: skip
-            if 0.5 * (trace - 1.0) >= self._quick_cos:
-                return None
+        if obs.position_error <= self._quick_position and (
+            obs.orientation_error <= self._quick_angle
+        ):
+            return None
         return self.check(obs)
 
     def check(self, obs: Observation) -> Verdict:
         """Grade the position error, then the orientation error; the worse wins."""
         c = self.config
-        r = obs.reference.position.tolist()
-        p = obs.tool_position
-        e0, e1, e2 = r[0] - p[0], r[1] - p[1], r[2] - p[2]
-        ep = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
-        cos = 0.5 * (float(np.vdot(obs.reference.rotation, obs.tool_rotation)) - 1.0)
-        angle = math.acos(min(1.0, max(-1.0, cos))) if cos == cos else math.nan
-        if (
-            ep <= c.max_position - c.position_tolerance
-            and angle <= c.max_orientation - c.orientation_tolerance
-        ):  # both pass: the position verdict is the one kept (as below)
+        ep, angle = obs.position_error, obs.orientation_error
+        if ep <= self._quick_position and angle <= self._quick_angle:
+            # both pass: the position verdict is the one kept (as below)
             return new_verdict(
                 Verdict,
                 (self.monitor_id, self.safety_function_id, PASS, ep, c.max_position, "", 1.0),
@@ -189,7 +171,7 @@ class JointErrorMonitor(MonitorBase):
         """:meth:`check` for the guard's fast path (``None``: a pass)."""
         ik = obs.ik_reference
         # (a NaN fails the band test: the full check then)
-        if ik is not None and within_band(ik.tolist(), obs.q, self._quick_pass):
+        if ik is not None and within_band(ik, obs.q, self._quick_pass):
             return None
         return self.check(obs)
 
@@ -198,7 +180,7 @@ class JointErrorMonitor(MonitorBase):
         c = self.config
         if obs.ik_reference is None:
             return self._stop(c.unreachable, math.inf, c.max_error, obs.ik_problem)
-        err, i = wrapped_max_abs(obs.ik_reference.tolist(), obs.q)
+        err, i = wrapped_max_abs(obs.ik_reference, obs.q)
         if err <= c.max_error - c.tolerance:
             return new_verdict(
                 Verdict, (self.monitor_id, self.safety_function_id, PASS, err, c.max_error, "", 1.0)

@@ -173,7 +173,7 @@ class ForceRateMonitor(MonitorBase):
         t, f = obs.t, obs.force
         h.append((t, f))
         t0, p = h[0]
-        if len(h) < 2 or t <= t0:
+        if t <= t0:  # (also the first sample: then h[0] is this one)
             self._rate = 0.0
             return None
         d0, d1, d2 = f[0] - p[0], f[1] - p[1], f[2] - p[2]

@@ -24,8 +24,16 @@ Fast path (the same verdicts, reactions and events as the straightforward path; 
   ``GuardConfig.independent_model=True``, the guard evaluates the model itself and the monitors
   run before the controller. If a reaction begins at that step, the controller is stepped
   again, at the same time, with the reduced or hold reference (or not at all: torque off).
-- Monitors offer ``quick(obs)``: ``None`` for a pass, else the verdict. A pass is kept as data;
-  its :class:`~monitors.verdict.Verdict` is built (``passed``) when :attr:`verdicts` is read.
+- The monitors are run by a :class:`~monitors.runner.MonitorRunner`: the stateless ones'
+  pass tests in one call (:class:`~monitors.screen.PassScreen`), the others' ``quick(obs)``
+  (``None`` for a pass, else the verdict). A pass is kept as data; its
+  :class:`~monitors.verdict.Verdict` is built (``passed``) when :attr:`verdicts` is read.
+- The usual step (RUN, every monitor passing, nothing to release) goes straight from the
+  monitors to the output check; the torque that passes it is sent as it is (a copy), and its
+  values are kept as floats for the next step's model residual.
+
+Cost (``benchmarks/bench_guard.py``, default monitor set, nominal inputs): see the README's
+guard-overhead figures.
 """
 
 from __future__ import annotations
@@ -44,14 +52,9 @@ from monitors.base import Monitor
 from monitors.errors import GuardInputError, MonitorTripped
 from monitors.finite import FiniteValuesMonitor
 from monitors.observation import GuardKinematics, Observation, ObservationBuilder
-from monitors.reactions import (
-    GuardConfig,
-    ReferenceGovernor,
-    hold_reference,
-    path_distance,
-    release_direction,
-    released,
-)
+from monitors.reactions import GuardConfig, ReferenceGovernor
+from monitors.runner import MonitorRunner, Results
+from monitors.stop import ControlledStop
 from monitors.verdict import Event, Reaction, SafeState, Verdict
 
 _REACTION = operator.itemgetter(2)  # Verdict.reaction
@@ -60,9 +63,6 @@ _LIMIT, _STOP2 = SafeState.LIMIT, SafeState.STOP2
 #: reference, so they do not escalate a stop (they still decide whether reset() may succeed).
 _REFERENCE_IDS = frozenset({"cartesian_error", "joint_error", "ik_jump"})
 _SENSOR_IDS = frozenset({"sensor_sanity", "finite_values", "force_rate"})
-
-
-_STANDSTILL_PASS = Verdict("cartesian_error", "SF-CART-ERROR", Reaction.PASS, 0.0, 0.0)
 
 
 class GuardedController:
@@ -106,9 +106,8 @@ class GuardedController:
             *first,
             *(m for m in mons if m is not self._finite),
         )
-        self._checks = [m.check for m in self.monitors]
-        # the fast path: ``quick`` (None for a pass) where a monitor offers it
-        self._quicks = [getattr(m, "quick", m.check) for m in self.monitors]
+        # the monitors' fast paths: the pass screen, ``quick`` (None for a pass)
+        self._runner = MonitorRunner(self.monitors, self._finite)
         self.controller = controller
         #: Whether the controller's own model terms (contract C1) may serve the observation.
         self.shares_model = not self.guard_config.independent_model and hasattr(
@@ -118,16 +117,23 @@ class GuardedController:
         torque = np.asarray(kinematics.limits.torque, dtype=np.float64)
         self._tmax = torque.copy()
         self._tmin = -torque
-        self._tmax_list = torque.tolist()
+        # (−τ_max,0, τ_max,0, −τ_max,1, …): the bounds of the output check's usual case, which
+        # also stands for its finite check — so NaN (always the slow path) unless all finite
+        bounds = tuple(x for m in torque.tolist() for x in (-m, m))
+        self._tbounds = bounds if math.isfinite(sum(bounds)) else (math.nan,) * 12
         self._zero = np.zeros(6)
         self._builder = ObservationBuilder(kinematics, self.guard_config.control_period)
         self._governor = ReferenceGovernor(self.guard_config)
+        self._stop = ControlledStop(self.guard_config)
         self.events: list[Event] = []
         self._verdicts: tuple[Verdict, ...] = ()
-        # the latest step's quick() results and observation, until :attr:`verdicts` is read
-        self._pending: tuple[list[Verdict | None], Observation] | None = None
+        # the latest step's monitor results (None: all passed) and observation, until
+        # :attr:`verdicts` is read
+        self._pending: tuple[Results | None, Observation] | None = None
         self._acting: tuple[Verdict, ...] | None = None  # None: the same as the verdicts
         self._strict_trip: Event | None = None
+        #: The torque _accept let out unchanged and its values as a list (for the residual)
+        self._sent: tuple[FloatArray | None, list[float]] = (None, [])
         self._clear_latch()
 
     # ---- the controller interface -------------------------------------------------------
@@ -151,12 +157,8 @@ class GuardedController:
         """
         pending = self._pending
         if pending is not None:
-            results, obs = pending
             self._pending = None
-            self._verdicts = tuple([
-                getattr(m, "passed", m.check)(obs) if r is None else r
-                for m, r in zip(self.monitors, results, strict=False)
-            ])  # fmt: skip
+            self._verdicts = self._runner.verdicts(*pending)
         return self._verdicts
 
     @property
@@ -198,7 +200,11 @@ class GuardedController:
         # (_call returns either zeros or a finite request clipped to the limits: finite)
         # The model residual is checked in operation only (RUN, LIMIT): a controlled stop's
         # hold and release transients are not a sensor or actuator fault.
-        self._builder.tau_applied = tau if self._state <= _LIMIT else None
+        if self._state <= _LIMIT:  # (the list of the usual step's torque saves a tolist)
+            sent = self._sent
+            self._builder.tau_applied = sent[1] if sent[0] is tau else tau
+        else:
+            self._builder.tau_applied = None
         return tau
 
     def reset(self) -> bool:
@@ -239,64 +245,66 @@ class GuardedController:
     def _clear_latch(self) -> None:
         self._state = SafeState.RUN
         self._torque_on = True
-        self._hold: CartesianReference | None = None
-        self._released = 0.0
-        self._trust_force = True
-        self._release_dir: tuple[float, float, float] | None = None
-        self._stop_position: list[float] | None = None
-        self._t_stop = 0.0
-        self._still_since: float | None = None
+        self._stop.clear()
         self._factor = 1.0
         self._last_limit_t = -math.inf
         self._worst_by_id: dict[str, Reaction] = {}
         self._governor.reset()
 
     def _step(self, state: RobotState, reference: CartesianReference, wrench: Wrench) -> FloatArray:
-        ql, dql, wl = state.q.tolist(), state.dq.tolist(), wrench.vector.tolist()
-        early: tuple[Any, Exception | None] | None = None
-        terms = None
-        if self.shares_model and not self._state and math.isfinite(sum(ql) + sum(dql) + sum(wl)):
+        q, dq = state.q, state.dq
+        ql, dql, wl = q.tolist(), dq.tolist(), wrench.vector.tolist()
+        finite = math.isfinite(sum(ql) + sum(dql) + sum(wl))
+        if self.shares_model and not self._state and finite:
             # RUN: the controller's step with the task reference, exactly the call RUN makes
             # below — made first, so that the observation reuses its model terms (C1).
             ctl = self.controller
+            exc: Exception | None = None
             try:
-                early = (ctl.compute(state, reference, wrench), None)
-            except Exception as exc:  # judged below, as _call would
-                early = (None, exc)
+                out = ctl.compute(state, reference, wrench)
+            except Exception as e:  # judged below, as _call would
+                out, exc = None, e
             terms = getattr(ctl, "step_terms", None)
-            if terms is not None and (terms.q is not state.q or terms.dq is not state.dq):
+            if terms is not None and (terms.q is not q or terms.dq is not dq):
                 terms = None  # not this state's: the guard evaluates the model itself
-        obs = self._builder.assemble(state, reference, wrench, ql, dql, wl, terms)
-        if obs.finite:
-            results = [quick(obs) for quick in self._quicks]
-        elif self._finite is None:  # (finite_check off) every monitor, on the full path
-            results = [check(obs) for check in self._checks]
-        else:
-            results = [self._finite.check(obs)]
-        if self._state >= _STOP2:
-            self._pending = (results, obs)
-            acting = tuple(v for v in self.verdicts if v.monitor_id not in _REFERENCE_IDS)
-            acting = (*acting, self._standstill_verdict(obs))
-            self._acting = acting
-            decided: Sequence[Verdict] = acting
-            worst = max(map(_REACTION, acting))
-        else:
+            obs = self._builder.assemble(state, reference, wrench, ql, dql, wl, terms, finite)
+            results = self._runner.run(obs)
             self._pending = (results, obs)
             self._acting = None
-            if results.count(None) == len(results):  # every monitor passed (the usual step)
-                decided, worst = (), Reaction.PASS
-            else:
-                decided = [r for r in results if r is not None]
-                worst = max(map(_REACTION, decided))
+            if results is None and not self._worst_by_id:  # the usual step: all passed
+                return self._accept(obs, out, exc)
+            self._judge(results, obs)
+            if not self._state:  # still RUN: the early call is the step's
+                return self._accept(obs, out, exc)
+        else:
+            obs = self._builder.assemble(state, reference, wrench, ql, dql, wl, None, finite)
+            results = self._runner.run(obs)
+            self._pending = (results, obs)
+            self._acting = None
+            self._judge(results, obs)
+        # a reaction began at this step (the early call is discarded: the controller is
+        # stepped again with the reduced or hold reference, its clock not advanced, Δt = 0,
+        # or not at all: torque off), or the guard runs the monitors before the controller
+        return self._act(obs, state, reference, wrench)
+
+    def _judge(self, results: Results | None, obs: Observation) -> None:
+        """Log and escalate on this step's monitor results (the most severe reaction wins)."""
+        decided: Sequence[Verdict]
+        if self._state >= _STOP2:
+            acting = tuple(v for v in self.verdicts if v.monitor_id not in _REFERENCE_IDS)
+            acting = (*acting, self._stop.verdict(obs, self._torque_on))
+            self._acting = acting
+            decided = acting
+            worst = max(map(_REACTION, acting))
+        elif results is None:  # every monitor passed
+            decided, worst = (), Reaction.PASS
+        else:
+            decided = [r for r in results if r is not None]
+            worst = max(map(_REACTION, decided), default=Reaction.PASS)
         if worst or self._worst_by_id:
             self._log(obs.t, decided)
         if worst or self._state:  # (nothing to escalate or release while all pass in RUN)
             self._escalate(worst, decided, obs)
-        if early is not None and not self._state:  # still RUN: the early call is the step's
-            return self._accept(obs, *early)
-        # a reaction began at this step: the controller is stepped again with the reduced or
-        # hold reference (its clock has not advanced, Δt = 0) or not at all (torque off)
-        return self._act(obs, state, reference, wrench)
 
     def _log(self, t: float, verdicts: Sequence[Verdict]) -> None:
         seen = self._worst_by_id
@@ -320,13 +328,7 @@ class GuardedController:
             if worst > self._state:
                 if self._state < SafeState.STOP2:
                     trust = not any(v.reaction and v.monitor_id in _SENSOR_IDS for v in verdicts)
-                    self._trust_force = trust
-                    self._t_stop = obs.t
-                    if obs.finite:
-                        self._hold = hold_reference(obs)
-                        self._stop_position = list(obs.tool_position)
-                        self._released = 0.0
-                        self._release_dir = release_direction(obs, trust)
+                    self._stop.begin(obs, trust)
                 self._state = SafeState(int(worst))
                 if worst == Reaction.STOP0:
                     self._torque_on = False
@@ -356,70 +358,16 @@ class GuardedController:
         if st == SafeState.LIMIT:
             reduced = self._governor.apply(reference, self._factor, obs.dt)
             return self._call(obs, state, reduced, wrench)
-        if not self._torque_on or self._hold is None:
+        stop = self._stop
+        if not self._torque_on or stop.hold is None:
             self._torque_on = False
             return self._zero.copy()
-        if st == SafeState.STOP1 and self._standstill(obs) and not self._releasing(obs):
+        if st == SafeState.STOP1 and stop.standstill(obs) and not stop.releasing(obs):
             self._torque_on = False
             return self._zero.copy()
-        cfg = self.guard_config
-        if (
-            cfg.contact_release
-            and obs.force_norm > cfg.contact_force
-            and self._released < cfg.max_release
-        ):
-            self._hold, moved = released(
-                self._hold, obs, cfg, cfg.control_period, self._release_dir
-            )
-            self._released += moved
-            if moved:
-                self._still_since = None
-        w = wrench if self._trust_force else Wrench(self._zero, stamp=obs.t)
-        return self._call(obs, state, self._hold, w)
-
-    def _standstill_verdict(self, obs: Observation) -> Verdict:
-        """Stop monitoring: the tool must stay near the hold pose while torque is on.
-
-        Near the release path, that is: the segment from the pose at the trip to the hold
-        pose now (the same point without a release). A tool lagging behind a release (a
-        hybrid scheme's force-controlled axis barely tracks a position) is not a stop that
-        fails to hold; a tool sagging or running off that path is.
-        """
-        hold, cfg = self._hold, self.guard_config
-        if hold is None or not self._torque_on:
-            return _STANDSTILL_PASS
-        h = hold.position.tolist()
-        start = self._stop_position
-        d = path_distance(obs.tool_position, h if start is None else start, h)
-        # tighter when a sensor check asked for the stop: it may be an actuator/model cause
-        tol = cfg.hold_tolerance if self._trust_force else cfg.suspect_hold_tolerance
-        if d <= tol:
-            return _STANDSTILL_PASS
-        return Verdict(
-            "cartesian_error", "SF-CART-ERROR", Reaction.STOP0, d, tol,
-            f"controlled stop not holding: {d:.4g} m from the stop pose",
-        )  # fmt: skip
-
-    def _releasing(self, obs: Observation) -> bool:
-        cfg = self.guard_config
-        return (
-            cfg.contact_release
-            and self._release_dir != (0.0, 0.0, 0.0)
-            and obs.force_norm > cfg.contact_force
-            and self._released < cfg.max_release
-            and obs.t - self._t_stop < cfg.stop1_timeout
-        )
-
-    def _standstill(self, obs: Observation) -> bool:
-        cfg = self.guard_config
-        if obs.t - self._t_stop >= cfg.stop1_timeout:
-            return True
-        if max(abs(v) for v in obs.dq) < cfg.standstill_speed:
-            if self._still_since is None:
-                self._still_since = obs.t
-            return obs.t - self._still_since >= cfg.standstill_time
-        self._still_since = None
-        return False
+        hold = stop.reference(obs)
+        w = wrench if stop.trust_force else Wrench(self._zero, stamp=obs.t)
+        return self._call(obs, state, hold, w)
 
     def _call(
         self, obs: Observation, state: RobotState, reference: CartesianReference, wrench: Wrench
@@ -432,9 +380,8 @@ class GuardedController:
 
     def _accept(self, obs: Observation, out: Any, exc: Exception | None) -> FloatArray:
         """The wrapped controller's result (or exception) checked: the torque to send."""
-        contain = self.guard_config.finite_check
         if exc is not None:
-            if not contain:
+            if not self.guard_config.finite_check:
                 raise exc
             self._internal_stop(obs.t, f"controller raised {exc!r}")
             return self._zero.copy()
@@ -443,18 +390,21 @@ class GuardedController:
             self._internal_stop(obs.t, f"controller returned a torque of shape {raw.shape}")
             return self._zero.copy()
         values = raw.tolist()
-        if contain and not math.isfinite(sum(values)):
+        v0, v1, v2, v3, v4, v5 = values
+        a0, b0, a1, b1, a2, b2, a3, b3, a4, b4, a5, b5 = self._tbounds
+        if (  # within the (finite) limits, so finite too: the usual case, sent as it is
+            a0 <= v0 <= b0 and a1 <= v1 <= b1 and a2 <= v2 <= b2
+            and a3 <= v3 <= b3 and a4 <= v4 <= b4 and a5 <= v5 <= b5
+        ):  # fmt: skip
+            self._builder.tau_request = values
+            tau = raw.copy()
+            self._sent = (tau, values)
+            return tau
+        if self.guard_config.finite_check and not math.isfinite(sum(values)):
             self._internal_stop(obs.t, f"controller returned a non-finite torque {values}")
             return self._zero.copy()
         self._builder.tau_request = values
-        v0, v1, v2, v3, v4, v5 = values
-        m0, m1, m2, m3, m4, m5 = self._tmax_list
-        if (  # within the limits (the usual case): as it is (NaN: below, it stays NaN)
-            -m0 <= v0 <= m0 and -m1 <= v1 <= m1 and -m2 <= v2 <= m2
-            and -m3 <= v3 <= m3 and -m4 <= v4 <= m4 and -m5 <= v5 <= m5
-        ):  # fmt: skip
-            return raw.copy()
-        return np.minimum(np.maximum(raw, self._tmin), self._tmax)
+        return np.minimum(np.maximum(raw, self._tmin), self._tmax)  # (NaN stays NaN)
 
     def _internal_stop(self, t: float, reason: str) -> None:
         self._state = SafeState.STOP0

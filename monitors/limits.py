@@ -158,30 +158,52 @@ class TorqueLimitMonitor(MonitorBase):
     def __init__(self, config: TorqueLimitConfig) -> None:
         self.config = config
         self._inv = [1.0 / float(v) for v in config.max_torque]
+        # |τ_k| ≤ τ_max,k·(1 − 1e-12) puts the rounded ratio |τ_k·(1/τ_max,k)| below 1 for sure
+        # (two roundings add ≈ 2e-16): the pass test without computing the ratio
+        self._safe = tuple(
+            x for v in config.max_torque for x in (-v * (1 - 1e-12), v * (1 - 1e-12))
+        )
         self.latency_cycles = config.max_saturated_cycles + 2
         self.reset()
 
     def reset(self) -> None:
         """Forget the saturation count."""
         self._saturated = 0
-        self._ratio = 0.0  # the latest request ratio that passed
+        self._ratio = 0.0  # the latest request ratio that passed…
+        self._request: list[float] | None = None  # …or the request it is yet to be computed of
 
     def check(self, obs: Observation) -> Verdict:
         """Count consecutive saturated cycles; stop beyond the tolerated number."""
         v = self.quick(obs)
         return self.passed(obs) if v is None else v
 
+    def ratio(self, tau: list[float]) -> float:
+        """max_k |τ_k| / τ_max,k of a request ``tau`` (6 floats [N·m]); NaN if τ_0 is NaN."""
+        # |τ_k|·(1/τ_max,k) == |τ_k·(1/τ_max,k)| exactly (IEEE products are sign-symmetric);
+        # max_k |r_k| as max(r_k, −r_k) (no abs calls; the same result, NaN included: a NaN
+        # first wins, a NaN later never does, as with abs)
+        t0, t1, t2, t3, t4, t5 = tau
+        i0, i1, i2, i3, i4, i5 = self._inv
+        r0, r1, r2, r3, r4, r5 = t0 * i0, t1 * i1, t2 * i2, t3 * i3, t4 * i4, t5 * i5
+        return max(r0, -r0, r1, -r1, r2, -r2, r3, -r3, r4, -r4, r5, -r5)
+
     def quick(self, obs: Observation) -> Verdict | None:
         """:meth:`check` without building a pass verdict (``None``; see :meth:`passed`)."""
         tau = obs.tau_request
         if tau is None:
-            self._ratio = 0.0
+            self._ratio, self._request = 0.0, None
             return None
-        # |τ_k|·(1/τ_max,k) == |τ_k·(1/τ_max,k)| exactly (IEEE products are sign-symmetric)
         t0, t1, t2, t3, t4, t5 = tau
-        i0, i1, i2, i3, i4, i5 = self._inv
-        r = max(abs(t0 * i0), abs(t1 * i1), abs(t2 * i2), abs(t3 * i3), abs(t4 * i4), abs(t5 * i5))
-        self._ratio = r
+        a0, b0, a1, b1, a2, b2, a3, b3, a4, b4, a5, b5 = self._safe
+        if (  # well within every limit (the usual case): the ratio only when asked for
+            a0 <= t0 <= b0 and a1 <= t1 <= b1 and a2 <= t2 <= b2
+            and a3 <= t3 <= b3 and a4 <= t4 <= b4 and a5 <= t5 <= b5
+        ):  # fmt: skip
+            self._saturated = 0
+            self._request = tau
+            return None
+        r = self.ratio(tau)
+        self._ratio, self._request = r, None
         if r <= 1.0:
             self._saturated = 0
             return None
@@ -194,8 +216,9 @@ class TorqueLimitMonitor(MonitorBase):
 
     def passed(self, obs: Observation) -> Verdict:
         """The pass verdict of the latest :meth:`quick`."""
+        r = self._ratio if self._request is None else self.ratio(self._request)
         return new_verdict(
-            Verdict, (self.monitor_id, self.safety_function_id, PASS, self._ratio, 1.0, "", 1.0)
+            Verdict, (self.monitor_id, self.safety_function_id, PASS, r, 1.0, "", 1.0)
         )
 
 

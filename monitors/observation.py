@@ -1,9 +1,11 @@
 """The observation: everything the monitors look at in one control step, computed once.
 
 The guard builds one :class:`Observation` per step with :class:`ObservationBuilder`: forward
-kinematics, the Jacobian, the tool twist, the elbow point and the IK of the reference are
-computed here exactly once and shared by every monitor (the monitors themselves do scalar math
-on Python floats, which is what keeps the default set cheap).
+kinematics, the Jacobian, the tool twist, the pose error to the reference, the elbow point, the
+IK of the reference and the model residual are computed here exactly once and shared by every
+monitor (the monitors themselves compare Python floats, which is what keeps the default set
+cheap). Speed: this runs every control cycle in Python, so every quantity is computed from the
+fewest numpy calls (one ``tolist`` per array, products in numpy, the rest on floats).
 """
 
 from __future__ import annotations
@@ -20,8 +22,8 @@ from monitors.model import DynamicsModel, GuardKinematics, JointLimitsLike, Step
 
 _NAN3 = [math.nan] * 3
 _NAN6 = [math.nan] * 6
-_NAN33 = np.full((3, 3), np.nan)
-_NAN33.flags.writeable = False
+_NAN44 = np.full((4, 4), np.nan)
+_NAN44.flags.writeable = False
 _new = tuple.__new__  # an Observation without the named tuple's Python-level __new__
 
 
@@ -49,13 +51,16 @@ class Observation(NamedTuple):
         force_prev: Sensed force of the previous observation (None at the first) [N].
         stamp: Sensor stamp of this sample [s] (None when the sensor gives none).
         tool_position: Tool point, 3 floats [m].
-        tool_rotation: Tool orientation, (3, 3) (a view of the step's T, which may be the wrapped
-            controller's working array: valid until its next compute).
+        tool_pose: Tool pose T(q), (4, 4) (the step's T, which may be the wrapped controller's
+            working array: valid until its next compute); :attr:`tool_rotation` is its
+            rotation block.
+        position_error: ‖p_ref − p_tool‖, the tool's distance from the reference position [m].
+        orientation_error: The angle of R_refᵀ·R_tool, θ = acos((tr(R_refᵀR) − 1)/2) [rad].
         tool_twist: J(q)·dq, 6 floats [m/s, rad/s].
         tcp_speed: ‖linear part of the tool twist‖ [m/s].
         elbow_position: Elbow point, 3 floats [m].
         elbow_speed: Elbow point speed by backward difference over ``dt`` [m/s] (0 at first).
-        ik_reference: IK(reference pose) on the branch nearest q, (6,) [rad]; None if the
+        ik_reference: IK(reference pose) on the branch nearest q, 6 floats [rad]; None if the
             reference is unreachable.
         ik_reference_prev: The previous step's ``ik_reference`` (None at the first step).
         ik_problem: Why ``ik_reference`` is None; ``""`` otherwise.
@@ -85,17 +90,24 @@ class Observation(NamedTuple):
     force_prev: list[float] | None
     stamp: float | None
     tool_position: list[float]
-    tool_rotation: FloatArray
+    tool_pose: FloatArray
+    position_error: float
+    orientation_error: float
     tool_twist: list[float]
     tcp_speed: float
     elbow_position: list[float]
     elbow_speed: float
-    ik_reference: FloatArray | None
-    ik_reference_prev: FloatArray | None
+    ik_reference: list[float] | None
+    ik_reference_prev: list[float] | None
     ik_problem: str
     tau_request: list[float] | None
     residual: list[float] | None
     residual_scale: float
+
+    @property
+    def tool_rotation(self) -> FloatArray:
+        """Tool orientation, (3, 3): a view of :attr:`tool_pose` (valid as long as it is)."""
+        return self.tool_pose[:3, :3]
 
 
 class _DhElbow:
@@ -139,11 +151,15 @@ def _elbow_function(kinematics: object) -> Callable[[list[float]], list[float]] 
 class ObservationBuilder:
     """Builds one :class:`Observation` per step and remembers what the next one needs.
 
-    Optional model methods are used when present (``controllers.Puma560`` has both):
-    ``fk_jacobian(q) -> (T, J)`` (one forward pass instead of ``fk`` + ``jacobian``) and
+    Optional model methods are used when present (``controllers.Puma560`` has them all):
+    ``fk_jacobian(q) -> (T, J)`` (one forward pass instead of ``fk`` + ``jacobian``),
     ``inverse_dynamics(q, dq, ddq)`` (RNEA: the residual's M(q)q̈ + C(q, q̇)q̇ + g(q) in one
     call instead of ``mass_matrix`` + ``nonlinear_effects`` + a 6×6 product; equal up to
-    round-off, ≈ 1e-14 N·m).
+    round-off, ≈ 1e-14 N·m), and for IK(reference) near q, in this order of preference,
+    ``ik_near_reference(rotation, position, near) -> list`` (the model's compiled solver on
+    the reference's arrays: its rotation was checked when the
+    :class:`~controllers.types.CartesianReference` was built) or ``ik_near_list(pose16,
+    near6) -> list`` (``ik`` on plain lists, with the model's one-entry cache); else ``ik``.
 
     Given the wrapped controller's own model terms of the step (contract C1, ``terms``), the
     builder evaluates no forward kinematics, Jacobian or dynamics itself: T and J are the
@@ -169,6 +185,9 @@ class ObservationBuilder:
         self._pose = np.eye(4)  # the reference pose handed to ``ik`` (which must not keep it)
         # ``ik_near_list(pose16, near6) -> list`` (controllers.Puma560): ``ik`` on plain lists
         self._ik_list = getattr(kinematics, "ik_near_list", None)
+        # ``ik_near_reference(rotation, position, near) -> list`` (controllers.Puma560): ``ik``
+        # of a pose whose rotation is known to be one (a CartesianReference's), compiled
+        self._ik_ref = getattr(kinematics, "ik_near_reference", None)
         self._dyn: DynamicsModel | None = (
             kinematics  # type: ignore[assignment]
             if callable(getattr(kinematics, "mass_matrix", None))
@@ -182,7 +201,7 @@ class ObservationBuilder:
         self._t_prev: float | None = None
         self._force_prev: list[float] | None = None
         self._elbow_prev: list[float] | None = None
-        self._ik_prev: FloatArray | None = None
+        self._ik_prev: list[float] | None = None
         self._dq_prev: FloatArray | None = None
         self.tau_request: list[float] | None = None
         #: The torque the guard sent at the previous step (what the plant applied), 6 values
@@ -220,11 +239,13 @@ class ObservationBuilder:
         dql: list[float],
         wl: list[float],
         terms: StepTermsLike | None = None,
+        finite: bool | None = None,
     ) -> Observation:
         """:meth:`build` from the inputs already converted to lists.
 
         ``ql``, ``dql``, ``wl`` are ``state.q.tolist()``, ``state.dq.tolist()`` and
-        ``wrench.vector.tolist()``, for a caller that needed them first.
+        ``wrench.vector.tolist()``, for a caller that needed them first; ``finite``, when
+        given, is ``math.isfinite(sum(ql) + sum(dql) + sum(wl))`` (the caller's own test).
         """
         t = float(state.t)
         t_prev = self._t_prev
@@ -243,7 +264,9 @@ class ObservationBuilder:
         force_prev = self._force_prev
         ik_prev = self._ik_prev
         self._t_prev = t
-        if not math.isfinite(sum(ql) + sum(dql) + sum(wl)):
+        if finite is None:
+            finite = math.isfinite(sum(ql) + sum(dql) + sum(wl))
+        if not finite:
             bad = [
                 name
                 for name, values in (("q", ql), ("dq", dql), ("wrench", wl))
@@ -255,9 +278,9 @@ class ObservationBuilder:
             self._dq_prev = None
             return Observation(
                 t, dt, missed, False, ", ".join(bad), state, ql, dql, reference, wrench, force,
-                force_norm, moment_norm, force_prev, wrench.stamp, _NAN3, _NAN33, _NAN6,
-                math.nan, _NAN3, math.nan, None, ik_prev, "inputs not finite", self.tau_request,
-                None, 0.0,
+                force_norm, moment_norm, force_prev, wrench.stamp, _NAN3, _NAN44, math.nan,
+                math.nan, _NAN6, math.nan, _NAN3, math.nan, None, ik_prev, "inputs not finite",
+                self.tau_request, None, 0.0,
             )  # fmt: skip
         kin = self._kin
         q = state.q
@@ -278,55 +301,76 @@ class ObservationBuilder:
         else:
             e0, e1, e2 = elbow[0] - ep[0], elbow[1] - ep[1], elbow[2] - ep[2]
             elbow_speed = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) / dt
-        ik_ref: FloatArray | None
+        # the tool pose and the reference pose as floats: the pose error and the IK's question
+        (t00, t01, t02, tx), (t10, t11, t12, ty), (t20, t21, t22, tz), _ = T.tolist()
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = reference.rotation.tolist()
+        px, py, pz = reference.position.tolist()
+        ex, ey, ez = px - tx, py - ty, pz - tz
+        cos = 0.5 * (
+            r00 * t00 + r01 * t01 + r02 * t02 + r10 * t10 + r11 * t11 + r12 * t12 + r20 * t20
+            + r21 * t21 + r22 * t22 - 1.0
+        )  # fmt: skip
+        # (clamped against round-off; a NaN stays NaN)
+        if -1.0 <= cos <= 1.0:
+            angle = math.acos(cos)
+        else:
+            angle = math.nan if cos != cos else (0.0 if cos > 1.0 else math.pi)
+        ik_ref: list[float] | None
         problem = ""
         try:
             ik_list = self._ik_list
-            if ik_list is not None:  # the model's list form of ik(T, near=q) (Puma560)
-                (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = reference.rotation.tolist()
-                px, py, pz = reference.position.tolist()
-                ik_ref = np.array(ik_list(
+            if self._ik_ref is not None:  # the compiled ik(T, near=q) of a checked rotation
+                ik_ref = self._ik_ref(reference.rotation, reference.position, q)
+            elif ik_list is not None:  # the model's list form of ik(T, near=q) (Puma560)
+                ik_ref = ik_list(
                     [r00, r01, r02, px, r10, r11, r12, py, r20, r21, r22, pz, 0.0, 0.0, 0.0, 1.0],
                     ql,
-                ))  # fmt: skip
+                )  # fmt: skip
             else:
                 pose = self._pose  # scratch: rows 0-2 rewritten each step, row 3 (0, 0, 0, 1)
                 pose[:3, :3] = reference.rotation
                 pose[:3, 3] = reference.position
-                ik_ref = kin.ik(pose, near=q)
+                ik_ref = np.asarray(kin.ik(pose, near=q), dtype=np.float64).tolist()
         except (ControllersError, ValueError, ArithmeticError) as exc:
             ik_ref, problem = None, f"IK of the reference failed: {exc}"
         residual = None
         scale_ = 0.0
         dq_prev, tau = self._dq_prev, self.tau_applied
         if dq_prev is not None and tau is not None and self._dyn is not None:
-            jtf_a = wrench.vector.dot(J)  # = Jᵀ·F
-            tl = np.asarray(tau, dtype=np.float64)  # (no copy of the guard's own array)
+            # r = M(q)·(q̇ − q̇_prev)/Δt + C(q, q̇)q̇ + g(q) − τ − Jᵀ·F: the products in numpy,
+            # the rest on the six floats (cheaper than four more 6-vector operations)
+            jtf = wrench.vector.dot(J).tolist()  # = Jᵀ·F
+            tl = tau if type(tau) is list else np.asarray(tau, dtype=np.float64).tolist()
+            inv_dt = 1.0 / dt
             if terms is not None:  # M(q)·q̈ + C(q, q̇)q̇ + g(q) from the controller's terms
-                r = terms.M.dot(dq - dq_prev)
-                r *= 1.0 / dt
-                r += terms.nle
-                r -= tl
-            elif self._id is not None:
-                ddq = dq - dq_prev
-                ddq *= 1.0 / dt
-                r = np.asarray(self._id(q, dq, ddq), dtype=np.float64) - tl
+                a0, a1, a2, a3, a4, a5 = terms.M.dot(dq - dq_prev).tolist()
+                b0, b1, b2, b3, b4, b5 = terms.nle.tolist()
+                c0, c1, c2, c3, c4, c5 = tl
+                d0, d1, d2, d3, d4, d5 = jtf
+                residual = [  # (unrolled: no comprehension frame on the hot path)
+                    a0 * inv_dt + b0 - c0 - d0, a1 * inv_dt + b1 - c1 - d1,
+                    a2 * inv_dt + b2 - c2 - d2, a3 * inv_dt + b3 - c3 - d3,
+                    a4 * inv_dt + b4 - c4 - d4, a5 * inv_dt + b5 - c5 - d5,
+                ]  # fmt: skip
             else:
                 ddq = dq - dq_prev
-                ddq *= 1.0 / dt
-                r = self._dyn.mass_matrix(q).dot(ddq)
-                r += self._dyn.nonlinear_effects(q, dq)
-                r -= tl
-            r -= jtf_a
-            residual = r.tolist()  # (r − τ) − JᵀF
-            scale_ = max(map(abs, jtf_a.tolist()))
+                ddq *= inv_dt
+                if self._id is not None:
+                    h = np.asarray(self._id(q, dq, ddq), dtype=np.float64)
+                else:
+                    h = self._dyn.mass_matrix(q).dot(ddq)
+                    h += self._dyn.nonlinear_effects(q, dq)
+                residual = [b - c - d for b, c, d in zip(h.tolist(), tl, jtf, strict=True)]
+            j0, j1, j2, j3, j4, j5 = jtf
+            scale_ = max(j0, -j0, j1, -j1, j2, -j2, j3, -j3, j4, -j4, j5, -j5)  # max |·|
         self._dq_prev = dq
         self._force_prev = force
         self._elbow_prev = elbow
         self._ik_prev = ik_ref
         return _new(Observation, (
             t, dt, missed, True, "", state, ql, dql, reference, wrench, force, force_norm,
-            moment_norm, force_prev, wrench.stamp, T[:3, 3].tolist(), T[:3, :3], twist,
+            moment_norm, force_prev, wrench.stamp, [tx, ty, tz], T,
+            math.sqrt(ex * ex + ey * ey + ez * ez), angle, twist,
             math.sqrt(v0 * v0 + v1 * v1 + v2 * v2), elbow, elbow_speed, ik_ref, ik_prev,
             problem, self.tau_request, residual, scale_,
         ))  # fmt: skip

@@ -84,8 +84,9 @@ class GuardConfig:
             buffer written in the wrong place) would mislead controller and monitors alike.
             True forces the guard's own, separate evaluation (its own FK/Jacobian and RNEA —
             a different algorithm from the controller's CRBA + NLE) and the classic order
-            (monitors, then the controller) at ≈ 5 µs per cycle; choose it where the safety
-            argument needs that diversity. Controllers without ``step_terms`` (a user's own,
+            (monitors, then the controller) at ≈ 9–10 µs more per cycle (measured with
+            ``benchmarks/bench_guard.py``); choose it where the safety argument needs that
+            diversity. Controllers without ``step_terms`` (a user's own,
             a mock) are always observed with the guard's own evaluation. In both modes the
             verdicts and reactions are the same (a property test checks it); the one
             difference is the step where a reaction begins while running: the shared mode has

@@ -133,8 +133,15 @@ class SensorSanityMonitor(MonitorBase):
     safety_function_id = "SF-SENSOR-SANITY"
 
     def __init__(self, config: SensorSanityConfig | None = None) -> None:
-        self.config = config or SensorSanityConfig()
-        self._cap = 18.0 * (2.0 * self.config.max_noise) ** 2
+        self.config = c = config or SensorSanityConfig()
+        self._cap = 18.0 * (2.0 * c.max_noise) ** 2
+        # the config as one tuple: read with one unpacking on the hot path
+        self._k = (
+            c.force_range, c.moment_range, c.stale_deadline, c.frozen_min_force,
+            c.frozen_cycles - 1, c.spike_jump, 0.5 * c.spike_jump, c.noise_time_constant,
+            self._cap, c.max_noise, c.residual_time_constant, c.max_residual,
+            c.residual_relative, c.residual_reach,
+        )  # fmt: skip
         self.reset()
 
     def latency(self, control_period: float) -> float:
@@ -156,6 +163,7 @@ class SensorSanityMonitor(MonitorBase):
         self._dforce = 0.0  # low-passed ‖F_k − F_(k−1)‖ [N]
         self.residual = 0.0  # its largest component, for inspection
         self._measured, self._pass_limit = 0.0, self.config.spike_jump  # the latest pass verdict's
+        self._dt, self._gains = math.nan, (0.0, 0.0)  # Δt and its (noise, residual) EWMA gains
 
     def check(self, obs: Observation) -> Verdict:
         """Range, stale, frozen, spike, noise and model-residual checks, in that order."""
@@ -179,63 +187,73 @@ class SensorSanityMonitor(MonitorBase):
 
     def quick(self, obs: Observation) -> Verdict | None:
         """:meth:`check` without building a pass verdict (``None``; see :meth:`passed`)."""
-        c = self.config
+        (
+            force_range, moment_range, stale, frozen_min, frozen_after, spike, spike_back,
+            noise_tc, cap, max_noise, residual_tc, max_residual, relative, reach,
+        ) = self._k  # fmt: skip
         fn = obs.force_norm
-        if not fn <= c.force_range:
-            return self._stop(c.stop, fn, c.force_range, f"force ‖F‖={fn:.4g} N out of range")
-        if not obs.moment_norm <= c.moment_range:
+        if not fn <= force_range:
+            c = self.config
+            return self._stop(c.stop, fn, force_range, f"force ‖F‖={fn:.4g} N out of range")
+        if not obs.moment_norm <= moment_range:
             return self._stop(
-                c.stop, obs.moment_norm, c.moment_range, "moment ‖M‖ out of range [N·m]"
+                self.config.stop, obs.moment_norm, moment_range, "moment ‖M‖ out of range [N·m]"
             )
         stamp = obs.stamp
         if stamp is not None:
             age = obs.t - stamp
-            if age > c.stale_deadline:
-                return self._stop(c.stop, age, c.stale_deadline, f"force sample {age:.4g} s old")
+            if age > stale:
+                return self._stop(self.config.stop, age, stale, f"force sample {age:.4g} s old")
         p = obs.force_prev
         if p is None:
             self._same = 0
             self._pp = None
-            self._measured, self._pass_limit = 0.0, c.spike_jump
+            self._measured, self._pass_limit = 0.0, spike
             return None
         f0, f1, f2 = obs.force
         p0, p1, p2 = p
         d0, d1, d2 = f0 - p0, f1 - p1, f2 - p2
         d2sum = d0 * d0 + d1 * d1 + d2 * d2
-        if d2sum == 0.0 and fn >= c.frozen_min_force:
+        if d2sum == 0.0 and fn >= frozen_min:
             self._same += 1
+            if self._same >= frozen_after:
+                return self._stop(
+                    self.config.stop,
+                    float(self._same + 1),
+                    float(frozen_after + 1),
+                    f"force frozen at {fn:.4g} N for {self._same + 1} samples",
+                )
         else:
             self._same = 0
-        if self._same >= c.frozen_cycles - 1:
-            return self._stop(
-                c.stop,
-                float(self._same + 1),
-                float(c.frozen_cycles),
-                f"force frozen at {fn:.4g} N for {self._same + 1} samples",
-            )
         jump = math.sqrt(d2sum)
         pp, self._pp = self._pp, p
-        jumped, self._jumped = self._jumped, jump > c.spike_jump
+        jumped, self._jumped = self._jumped, jump > spike
         if pp is None:
-            self._measured, self._pass_limit = jump, c.spike_jump
+            self._measured, self._pass_limit = jump, spike
             return None
         q0, q1, q2 = pp
-        e0, e1, e2 = f0 - q0, f1 - q1, f2 - q2
-        if jumped and math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) < 0.5 * c.spike_jump:
-            return self._stop(
-                c.stop, math.dist(p, pp), c.spike_jump, "force spike (jumped and came back)"
-            )
+        if jumped:
+            e0, e1, e2 = f0 - q0, f1 - q1, f2 - q2
+            if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) < spike_back:
+                return self._stop(
+                    self.config.stop, math.dist(p, pp), spike, "force spike (jumped and came back)"
+                )
         s0, s1, s2 = d0 - (p0 - q0), d1 - (p1 - q1), d2 - (p2 - q2)
         dt = obs.dt
-        alpha = min(1.0, dt / c.noise_time_constant)
-        sample = min(s0 * s0 + s1 * s1 + s2 * s2, self._cap)
+        if dt == self._dt:  # the EWMA gains of the previous step's Δt (the usual case)
+            alpha, a = self._gains
+        else:
+            alpha, a = min(1.0, dt / noise_tc), min(1.0, dt / residual_tc)
+            self._dt, self._gains = dt, (alpha, a)
+        sample = s0 * s0 + s1 * s1 + s2 * s2
+        if cap < sample:  # (min(sample, cap) without the call)
+            sample = cap
         n2 = self._noise2 = self._noise2 + alpha * (sample - self._noise2)
         noise = math.sqrt(n2 / 18.0)
-        if noise > c.max_noise:
-            return self._stop(c.stop, noise, c.max_noise, f"force noise {noise:.4g} N RMS")
+        if noise > max_noise:
+            return self._stop(self.config.stop, noise, max_noise, f"force noise {noise:.4g} N RMS")
         r = obs.residual
         if r is not None:
-            a = min(1.0, dt / c.residual_time_constant)
             x0, x1, x2, x3, x4, x5 = self._res
             y0, y1, y2, y3, y4, y5 = r
             x0 += a * (y0 - x0)
@@ -245,23 +263,21 @@ class SensorSanityMonitor(MonitorBase):
             x4 += a * (y4 - x4)
             x5 += a * (y5 - x5)
             self._res = [x0, x1, x2, x3, x4, x5]
-            # (0.0 first: a NaN never becomes the largest)
-            worst = max(0.0, abs(x0), abs(x1), abs(x2), abs(x3), abs(x4), abs(x5))
+            # max_i |x_i| as max(x_i, −x_i) (no abs calls); 0.0 first: a NaN never becomes
+            # the largest
+            worst = max(0.0, x0, -x0, x1, -x1, x2, -x2, x3, -x3, x4, -x4, x5, -x5)
             self.residual = worst
-            self._dforce += a * (jump - self._dforce)
-            limit = (
-                c.max_residual
-                + c.residual_relative * obs.residual_scale
-                + c.residual_reach * self._dforce
-            )
+            dforce = self._dforce = self._dforce + a * (jump - self._dforce)
+            limit = max_residual + relative * obs.residual_scale + reach * dforce
             if not worst <= limit:
                 # in contact, with every other check passed: a controlled stop (see config)
+                c = self.config
                 contact = fn > c.residual_contact_force
                 return self._stop(
                     c.residual_contact_stop if contact else c.residual_stop, worst, limit,
                     f"sensed wrench disagrees with the torques and the model by {worst:.4g} N·m",
                 )  # fmt: skip
-        self._measured, self._pass_limit = noise, c.max_noise
+        self._measured, self._pass_limit = noise, max_noise
         return None
 
 

@@ -184,7 +184,7 @@ class IkJumpMonitor(MonitorBase):
         a, b = obs.ik_reference, obs.ik_reference_prev
         if a is None or b is None:
             return None
-        if within_band(a.tolist(), b.tolist(), self._quick_pass):  # (NaN: the full check)
+        if within_band(a, b, self._quick_pass):  # (NaN: the full check)
             return None
         return self.check(obs)
 
@@ -194,7 +194,7 @@ class IkJumpMonitor(MonitorBase):
         a, b = obs.ik_reference, obs.ik_reference_prev
         if a is None or b is None:
             return self._pass(0.0, c.max_jump)
-        jump, i = wrapped_max_abs(a.tolist(), b.tolist())
+        jump, i = wrapped_max_abs(a, b)
         jump /= obs.missed + 1
         if jump <= c.max_jump:
             return new_verdict(

@@ -13,7 +13,6 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from controllers import CartesianReference
 from monitors import (
     CartesianErrorMonitor,
     ContactForceMonitor,
@@ -41,11 +40,6 @@ from monitors import (
 DT = 1e-3  # control period [s]
 
 
-def _rot_x(a: float) -> np.ndarray:
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
-
-
 @dataclass
 class Law:
     """How to put the measured value ``v`` of one monitor into an observation."""
@@ -65,18 +59,18 @@ def _force(o, v, r):
 
 
 def _cart_pos(o, v, r):
-    p = np.array(o.tool_position) + np.array([0.0, v, 0.0])
-    return o._replace(reference=CartesianReference(position=p, rotation=o.tool_rotation))
+    # (the observation computes the pose error: tests/test_monitors/test_monitors_observation.py)
+    return o._replace(position_error=v)
 
 
 def _cart_rot(o, v, r):
-    rot = np.asarray(o.tool_rotation) @ _rot_x(v)
-    ref = CartesianReference(position=np.array(o.tool_position), rotation=rot)
-    return o._replace(reference=ref)
+    return o._replace(orientation_error=v)
 
 
 def _joint_err(o, v, r):
-    return o._replace(ik_reference=np.array(o.q) + np.array([0.0, 0.0, v, 0.0, 0.0, 0.0]))
+    ik = list(o.q)
+    ik[2] += v
+    return o._replace(ik_reference=ik)
 
 
 def _joint_speed(o, v, r):
@@ -194,8 +188,9 @@ def test_watchdog_tolerates_twenty_missed_cycles(missed, base_obs):
 
 @given(jump=st.floats(0.0, 6.0))
 def test_ik_jump_detects_branch_flips(jump, base_obs):
-    ik = np.asarray(base_obs.ik_reference)
-    prev = ik - [0.0, 0.0, 0.0, jump, 0.0, -jump]
+    prev = list(base_obs.ik_reference)
+    prev[3] -= jump
+    prev[5] += jump
     v = IkJumpMonitor().check(base_obs._replace(ik_reference_prev=prev))
     assert v.reaction == (Reaction.PASS if jump <= 0.05 else Reaction.STOP2)
 

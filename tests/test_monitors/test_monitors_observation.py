@@ -81,3 +81,33 @@ def test_unreachable_reference_is_reported_not_raised():
     far = CartesianReference(np.array([3.0, 0.0, 0.6]), R_WALL)
     o = ObservationBuilder(ROBOT, DT).build(RobotState(0.0, q, np.zeros(6)), far, Wrench())
     assert o.ik_reference is None and "IK" in o.ik_problem
+
+
+#: acos((tr − 1)/2) at θ ≥ 0.01 rad: round-off of the trace (≈ 1e-16) / sin θ ≤ 1e-13 rad.
+ANGLE_ATOL = 1e-9  # [rad]
+POSITION_ATOL = 1e-12  # [m] a difference and a norm of values ≈ 1 m
+
+
+@given(
+    q=angles,
+    axis=st.lists(st.floats(-1.0, 1.0), min_size=3, max_size=3).filter(
+        lambda v: math.hypot(*v) > 0.1
+    ),
+    theta=st.floats(0.01, 3.0),
+    offset=st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3),
+)
+def test_pose_error_is_the_distance_and_the_rotation_angle_to_the_reference(q, axis, theta, offset):
+    """The reference is the tool pose turned by θ about an axis and moved by an offset."""
+    q = np.array(q)
+    T = ROBOT.fk(q)
+    k = np.array(axis) / np.linalg.norm(axis)
+    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    turn = np.eye(3) + math.sin(theta) * K + (1.0 - math.cos(theta)) * (K @ K)  # Rodrigues
+    ref = CartesianReference(T[:3, 3] + np.array(offset), T[:3, :3] @ turn)
+    o = ObservationBuilder(ROBOT, DT).build(RobotState(0.0, q, np.zeros(6)), ref, Wrench())
+    assert o.position_error == pytest.approx(
+        float(np.linalg.norm(offset)), abs=POSITION_ATOL, rel=1e-12
+    )
+    assert o.orientation_error == pytest.approx(theta, abs=ANGLE_ATOL, rel=1e-9)
+    np.testing.assert_allclose(o.tool_rotation, T[:3, :3], atol=1e-15, rtol=0)
+    np.testing.assert_allclose(o.tool_position, T[:3, 3], atol=1e-15, rtol=0)
