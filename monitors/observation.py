@@ -319,7 +319,11 @@ class ObservationBuilder:
         problem = ""
         try:
             ik_list = self._ik_list
-            if self._ik_ref is not None:  # the compiled ik(T, near=q) of a checked rotation
+            if terms is not None and getattr(terms, "ik_reference_of", None) is reference:
+                # the controller solved this very question at this very q (the modified hybrid
+                # in contact): its answer is the nearest solution, inside the limits
+                ik_ref = list(terms.ik_reference)  # type: ignore[attr-defined]
+            elif self._ik_ref is not None:  # the compiled ik(T, near=q) of a checked rotation
                 ik_ref = self._ik_ref(reference.rotation, reference.position, q)
             elif ik_list is not None:  # the model's list form of ik(T, near=q) (Puma560)
                 ik_ref = ik_list(

@@ -177,9 +177,17 @@ def ik_near(
 
 
 @njit
+def ik_near_rp(
+    c: FloatArray, R: FloatArray, p: FloatArray, near: FloatArray, out: FloatArray
+) -> int:
+    """:func:`ik_near` of the pose (R, p) with the position as an array, shape (3,)."""
+    return ik_near(c, R, p[0], p[1], p[2], near, out)
+
+
+@njit
 def ik_near_flat(c: FloatArray, pose: FloatArray, near: FloatArray, out: FloatArray) -> int:
     """:func:`ik_near` of a pose given as 16 floats (row-major 4×4), shape (16,)."""
     return ik_near(c, pose[:12].reshape(3, 4)[:, :3], pose[3], pose[7], pose[11], near, out)
 
 
-__all__ = ["GENERAL", "SOLVED", "ik_near", "ik_near_flat"]
+__all__ = ["GENERAL", "SOLVED", "ik_near", "ik_near_flat", "ik_near_rp"]

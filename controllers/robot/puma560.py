@@ -31,6 +31,7 @@ _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
 _array = np.array
 _empty = np.empty
+_SHAPE3 = (3,)
 _SHAPE6 = (6,)
 _SHAPE33 = (3, 3)
 _MAX_FLOAT = sys.float_info.max  # ddq: any finite value
@@ -277,10 +278,14 @@ class Puma560:
         kern = self._ik_ref_kernel
         if kern is None:
             kern = self._load_ik_ref_kernel()
-        if kern is not False and near.shape == _SHAPE6 and rotation.shape == _SHAPE33:
+        if (
+            kern is not False
+            and near.shape == _SHAPE6
+            and rotation.shape == _SHAPE33
+            and position.shape == _SHAPE3
+        ):
             out = _empty(6)
-            px, py, pz = position.tolist()
-            if kern(self._ik_c, rotation, px, py, pz, near, out) == 0:
+            if kern(self._ik_c, rotation, position, near, out) == 0:
                 sol: list[float] = out.tolist()
                 return sol
         pose = np.eye(4)
@@ -296,9 +301,9 @@ class Puma560:
 
         kern: Any = False
         if jit.ENABLED:
-            from controllers.kernels.ik_kernel import ik_near
+            from controllers.kernels.ik_kernel import ik_near_rp
 
-            kern = ik_near
+            kern = ik_near_rp
             self._ik_c = np.array(self._ik.constants)
         self._ik_ref_kernel = kern
         return kern

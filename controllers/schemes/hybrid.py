@@ -111,6 +111,10 @@ class HybridController(SchemeBase):
         if self._kern is not None:
             tau = self._compiled(state, reference, wrench.vector if wp is wl else wp, dt)
             if tau is not None:
+                if self._modified and self._st[3] != 0.0:
+                    # in contact the law solved IK(X_D) near q for the reference's own pose
+                    terms.ik_reference_of = reference
+                    terms.ik_reference = self._qref.tolist()
                 return tau
         wl = wp
         st = self._st

@@ -164,6 +164,11 @@ class ModelTerms:
         self.nle: FloatArray = np.zeros(6)
         self.J: FloatArray = np.eye(6)
         self.T: FloatArray = np.eye(4)
+        #: Optional (beyond :class:`~controllers.types.StepTerms`): when not None, the
+        #: reference object whose pose's IK nearest q the step solved, and that solution
+        #: (``ik_reference``, 6 floats [rad]) — a guard asking the same question reuses it.
+        self.ik_reference_of: CartesianReference | None = None
+        self.ik_reference: list[float] | None = None
 
     @property
     def fast(self) -> bool:
@@ -174,6 +179,7 @@ class ModelTerms:
         """Evaluate every term at (θ, θ̇) [rad, rad/s] (checked finite by the caller)."""
         self.q = q
         self.dq = dq
+        self.ik_reference_of = None
         if self._fast:
             m, d = self._model, self._data
             # Pinocchio returns fresh arrays here (checked by a test): no copies needed. Its

@@ -111,3 +111,29 @@ def test_pose_error_is_the_distance_and_the_rotation_angle_to_the_reference(q, a
     assert o.orientation_error == pytest.approx(theta, abs=ANGLE_ATOL, rel=1e-9)
     np.testing.assert_allclose(o.tool_rotation, T[:3, :3], atol=1e-15, rtol=0)
     np.testing.assert_allclose(o.tool_position, T[:3, 3], atol=1e-15, rtol=0)
+
+
+@given(dq=st.lists(st.floats(-0.5, 0.5), min_size=6, max_size=6), dp=st.floats(-0.02, 0.02))
+def test_ik_of_the_reference_reused_from_the_hybrid_in_contact_equals_its_own(dq, dp):
+    # The modified hybrid in contact solves IK(X_D) near q and publishes it in step_terms
+    # (ik_reference_of = the reference object): the observation takes it instead of solving
+    # again, and it must be the answer the observation would compute itself.
+    from controllers import make_scheme
+
+    q = np.array([0.0, 0.80, -3.42, 0.0, 1.04, 0.0])
+    T = ROBOT.fk(q)
+    ref = CartesianReference(
+        T[:3, 3] + np.array([0.002, dp, -dp]), T[:3, :3], wrench=np.array([15.0, 0, 0, 0, 0, 0])
+    )
+    c = make_scheme("modified-hybrid", ROBOT)
+    state = RobotState(0.0, q, np.array(dq))
+    c.compute(state, ref, Wrench(np.array([-20.0, 0, 0, 0, 0, 0]), 0.0))  # contact made
+    terms = c.step_terms
+    assert c.in_contact and terms is not None and terms.ik_reference_of is ref
+    reused = ObservationBuilder(ROBOT, DT).build(state, ref, Wrench(), terms)
+    own = ObservationBuilder(ROBOT, DT).build(state, ref, Wrench())
+    assert reused.ik_reference == own.ik_reference  # the same compiled solver, same inputs
+    other = CartesianReference(ref.position, ref.rotation, wrench=ref.wrench)  # equal, not it
+    assert ObservationBuilder(ROBOT, DT).build(state, other, Wrench(), terms).ik_reference == (
+        own.ik_reference
+    )
