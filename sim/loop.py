@@ -12,6 +12,10 @@ Each cycle (t = plant time)::
     non-finite τ → 0 (counted)
     plant.step(τ)
 
+``plant.state()``/``plant.wrench()`` are read through the plant's :class:`~sim.plant.Recording`
+(the same values, written once into the trace's rows); without hooks nothing else is recorded
+per cycle but the torque and the reference.
+
 The run stops early when the robot diverges (non-finite state, a joint faster than
 :data:`DIVERGED_SPEED`, or MuJoCo's own instability warning); the trace then ends there and
 ``diverged_at`` says when.
@@ -21,6 +25,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
+from itertools import repeat
+from operator import attrgetter, is_
 from pathlib import Path
 from typing import Any, Protocol
 
@@ -35,8 +41,10 @@ from sim.plant import Plant
 #: A joint speed above this means the loop diverged [rad/s].
 DIVERGED_SPEED = 50.0
 _CHECK_EVERY = 50  # cycles between divergence checks
-#: Cycles per block of references asked from a task that offers ``references`` (see Task).
-REFERENCE_BLOCK = 250
+#: Cycles per block of references asked from a task that offers ``references`` (see Task):
+#: numpy's per-call cost spread over more references (measured: 250 → 1000 saves ≈ 130 ns of
+#: ≈ 770 per reference); a block abandoned off the predicted clock costs ≈ 0.6 ms once.
+REFERENCE_BLOCK = 1000
 
 
 class Task(Protocol):
@@ -145,14 +153,21 @@ def simulate(
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number > 0 [s], got {duration!r}")
     n = max(1, round(duration / plant.control_period))
-    # Recorded per cycle by reference (the values are immutable: their arrays are read-only)
-    # and stacked once at the end: cheaper than writing rows into preallocated arrays.
-    states: list[Any] = []
-    true_wrenches: list[Any] = []
+    # The true state and wrench go straight into preallocated rows (the values handed to the
+    # controller are read-only views of them); the torque row is copied (a controller's torque
+    # array may be its own buffer); the references are kept by reference (immutable values)
+    # and stacked once at the end. What the controller saw differs from the truth only
+    # through hooks: recorded only with hooks.
+    rec = plant.recording(n)
+    measure = rec.measure
+    btau = np.zeros((n, 6))
+    delivered = np.ones(n, dtype=bool)
+    refs: list[CartesianReference] = []  # since the last flush into the rows below
+    keep_ref = refs.append
+    ref_rows = (np.zeros((n, 3)), np.zeros((n, 3, 3)), np.zeros((n, 6)))
+    flushed = 0
     sensed: list[Any] = []
-    refs: list[CartesianReference] = []
-    delivered_log: list[bool] = []
-    btau = np.zeros((n, 6))  # a controller's torque array may be its own buffer: copied
+    keep_sensed = sensed.append
     data = plant.data
     warn = data.warning[int(mujoco.mjtWarning.mjWARN_BADQACC)]
     warn0 = int(warn.number)
@@ -170,17 +185,14 @@ def simulate(
     block: list[CartesianReference] = []
     j = nb = 0
     compute = controller.compute
-    plant_state, plant_wrench, plant_step = plant.state, plant.wrench, plant.step
+    plant_step = plant.stepper()
     flags = hasattr(controller, "brakes_engaged") or hasattr(controller, "torque_enabled")
     k = 0
     for k in range(n):
-        t = float(data.time)
+        t = data.time
         if hooks is not None:
             hooks.plant(t, plant)
-        state = plant_state()
-        wrench = plant_wrench()
-        states.append(state)
-        true_wrenches.append(wrench)
+        state, wrench = measure(k, t)
         if j < nb and block_t[j] == t:
             ref = block[j]
             j += 1
@@ -200,6 +212,8 @@ def simulate(
             state, wrench = hooks.measurement(t, state, wrench)
             ref = hooks.reference(t, ref)
             ok = hooks.delivered(t)
+            keep_sensed(wrench.vector)
+        keep_ref(ref)
         tau = last
         if ok:
             try:
@@ -207,6 +221,8 @@ def simulate(
             except ControllersError:
                 errors += 1
                 ok = False
+        if not ok:
+            delivered[k] = False
         if hooks is not None:
             tau = hooks.command(t, tau)
         if flags:
@@ -222,35 +238,41 @@ def simulate(
         last = tau
         plant_step(tau)
         btau[k] = tau
-        sensed.append(wrench.vector)
-        refs.append(ref)
-        delivered_log.append(ok)
-        if k % _CHECK_EVERY == 0 and _diverged(data, warn, warn0):
-            diverged_at = t
-            break
+        if k % _CHECK_EVERY == 0:
+            if _diverged(data, warn, warn0):
+                diverged_at = t
+                break
+            if len(refs) >= REFERENCE_BLOCK:
+                # stacked a block at a time: the references die with their block instead of
+                # living to the end of the run (fewer objects for the garbage collector to
+                # promote: fewer full collections)
+                flushed = _flush_references(refs, ref_rows, flushed)
     m = k + 1
+    _flush_references(refs, ref_rows, flushed)
     if math.isnan(diverged_at) and _diverged(data, warn, warn0):
         diverged_at = float(data.time)
-    q = np.array([s.q for s in states])
+    q = rec.q[:m].copy()
     # The tool pose after each cycle's step: at the next cycle's joint positions (the plant's
     # own chain, batched; the joints are not moved between a step and the next cycle).
     q_after = np.concatenate((q[1:], data.qpos[None, :6]))
     tool_pos, tool_rot = plant.tool_poses(q_after)
     tau_out = btau[:m]
     np.clip(tau_out, -tau_max, tau_max, out=tau_out)
+    wrench_true = rec.wrench[:m].copy()
+    ref_pos, ref_rot, ref_wrench = (a[:m].copy() for a in ref_rows)
     return Trace(
-        t=np.array([s.t for s in states]),
+        t=rec.t[:m].copy(),
         q=q,
-        dq=np.array([s.dq for s in states]),
+        dq=rec.dq[:m].copy(),
         tau=tau_out,
         tool_pos=tool_pos,
         tool_rot=tool_rot,
-        wrench_true=np.array([w.vector for w in true_wrenches]),
-        wrench_sensed=np.array(sensed).reshape(m, 6),
-        ref_pos=np.array([r.position for r in refs]).reshape(m, 3),
-        ref_rot=np.array([r.rotation for r in refs]).reshape(m, 3, 3),
-        ref_wrench=np.array([r.wrench for r in refs]).reshape(m, 6),
-        delivered=np.array(delivered_log, dtype=bool),
+        wrench_true=wrench_true,
+        wrench_sensed=wrench_true.copy() if hooks is None else np.array(sensed).reshape(m, 6),
+        ref_pos=ref_pos,
+        ref_rot=ref_rot,
+        ref_wrench=ref_wrench,
+        delivered=delivered[:m].copy(),
         control_period=plant.control_period,
         controller_errors=errors,
         nonfinite_torques=nonfinite,
@@ -259,14 +281,38 @@ def simulate(
     )
 
 
+def _flush_references(
+    refs: list[CartesianReference], rows: tuple[FloatArray, FloatArray, FloatArray], start: int
+) -> int:
+    """Write the references' positions, rotations and wrenches into rows ``start…``; clear them.
+
+    A field that is one and the same array in every reference (a task's constant orientation
+    and force set-point) is broadcast instead of stacked.
+
+    Returns:
+        The next free row.
+    """
+    end = start + len(refs)
+    for name, out in zip(("position", "rotation", "wrench"), rows, strict=True):
+        if not refs:
+            break
+        values = list(map(attrgetter(name), refs))
+        first = values[0]
+        out[start:end] = first if all(map(is_, values, repeat(first))) else np.array(values)
+    refs.clear()
+    return end
+
+
 def _cycle_times(t: float, h: float, substeps: int, count: int) -> list[float]:
-    """The plant's clock at the next ``count`` cycle starts from ``t``: t, then + h per step."""
-    out = []
-    for _ in range(count):
-        out.append(t)
-        for _ in range(substeps):
-            t += h
-    return out
+    """The plant's clock at the next ``count`` cycle starts from ``t``: t, then + h per step.
+
+    ``np.add.accumulate`` adds in sequence, as MuJoCo's clock does (t ← t + h per step): the
+    same floats as a Python loop of ``t += h``, at a quarter of its cost.
+    """
+    steps = np.full(count * substeps, h)
+    steps[0] = t
+    times: list[float] = np.add.accumulate(steps)[::substeps].tolist()
+    return times
 
 
 def _diverged(data: Any, warn: Any, warn0: int) -> bool:

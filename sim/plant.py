@@ -15,11 +15,16 @@ described and built in :mod:`sim.plant_model`; its names are importable from her
 
 Every array leaving the plant is a copy (MuJoCo's arrays are views into its buffers). Poses
 (``site_xpos``…) are brought up to date lazily after :meth:`Plant.step`, when first asked for.
+
+For the closed loop, :meth:`Plant.recording` gives a :class:`Recording`: the state and wrench
+of each cycle copied once, straight into preallocated trace rows, and handed out as read-only
+views of those rows; :meth:`Plant.stepper` is :meth:`Plant.step` as a closure.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -37,11 +42,13 @@ from sim.plant_model import (
     PlantConfig,
     ToolChain,
     build_mjcf,
+    quiet_stage_timers,
 )
-from sim.plant_sensor import tip_contact_force_check
-from sim.plant_sensor import tip_contact_wrench as _tip_wrench
+from sim.plant_sensor import Recording, TipForceReader, tip_contact_force_check
 
 _new = object.__new__
+_ZERO_WRENCH = np.zeros(6)
+_ZERO_WRENCH.setflags(write=False)  # shared by every wrench read without contact (immutable)
 
 
 class Plant:
@@ -87,11 +94,13 @@ class Plant:
             raise ConfigError("params", cfg.params, "the tip-wall pair needs condim 1")
         for flag in DISABLE:
             m.opt.disableflags |= int(getattr(mujoco.mjtDisableBit, flag))
+        quiet_stage_timers()  # MuJoCo's per-stage profiling clock: unread, ≈ 1.3 µs a cycle
         # The geoms the obstacle touches: the arm's links (bodies link1…link6) and the tip.
         link_bodies = {ids(m, mujoco.mjtObj.mjOBJ_BODY, f"link{i}") for i in range(1, 7)}
         self._link_geoms = [g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in link_bodies]
         self._kinematics_stale = False
         self._chain = ToolChain.from_model(m, cfg.params)
+        self._forces: TipForceReader | None = None  # built at the first contact (its layout)
         # Nominal values restored by reset().
         self._nominal = {
             "body_pos": m.body_pos.copy(),
@@ -155,7 +164,10 @@ class Plant:
         dq.setflags(write=False)
         # Built without RobotState's re-validation (shape/dtype are MuJoCo's own, NaN allowed).
         s: RobotState = _new(RobotState)
-        s.__dict__.update(t=self.data.time, q=q, dq=dq)
+        sd = s.__dict__
+        sd["t"] = self.data.time
+        sd["q"] = q
+        sd["dq"] = dq
         return s
 
     def wrench(self) -> Wrench:
@@ -163,14 +175,35 @@ class Plant:
 
         F_env = Σ f_c over the tip's contacts c, with f_c the contact's constraint force on
         the tip, from the last physics sub-step; τ_env = 0 (see :mod:`sim.plant_sensor`).
+        Without contact the vector is one shared read-only zero array.
         """
         d = self.data
         ncon = d.ncon
-        w = np.array(_tip_wrench(d, self._tip_geom, ncon)) if ncon else np.zeros(6)
-        w.setflags(write=False)
-        out: Wrench = _new(Wrench)  # a fresh (6,) float64 array: no re-validation
-        out.__dict__.update(vector=w, stamp=d.time)
+        if ncon:
+            w = np.zeros(6)
+            w[0], w[1], w[2] = self._tip_force(ncon)
+            w.setflags(write=False)
+        else:
+            w = _ZERO_WRENCH
+        out: Wrench = _new(Wrench)  # a (6,) float64 read-only array: no re-validation
+        od = out.__dict__
+        od["vector"] = w
+        od["stamp"] = d.time
         return out
+
+    def _tip_force(self, ncon: int) -> tuple[float, float, float]:
+        """The force on the tip (fx, fy, fz) [N] from the first ``ncon`` (≥ 1) contacts."""
+        return (self._forces or self._force_reader()).read(ncon)
+
+    def _force_reader(self) -> TipForceReader:
+        """The contact-force reader, built from the current contacts the first time (ncon ≥ 1)."""
+        if self._forces is None:
+            self._forces = TipForceReader(self.data, self._tip_geom)
+        return self._forces
+
+    def recording(self, n: int) -> Recording:
+        """Preallocated trace rows for ``n`` control cycles of this plant's measurements."""
+        return Recording(self.data, self._qpos6, self._qvel6, self._force_reader, n)
 
     def contact_force(self) -> FloatArray:
         """Total contact force on the tip from ``mj_contactForce``, base frame [N] (a check)."""
@@ -186,6 +219,21 @@ class Plant:
         self._ctrl[:] = tau
         mujoco.mj_step(self.model, self.data, nstep=self._n)
         self._kinematics_stale = True
+
+    def stepper(self) -> Callable[[FloatArray], None]:
+        """:meth:`step` as a closure over the model, data and buffers (the loop's hot path).
+
+        ``advance(tau)`` does exactly what ``step(tau)`` does, without its attribute look-ups.
+        """
+        plant, ctrl, model, data, n = self, self._ctrl, self.model, self.data, self._n
+        mj_step = mujoco.mj_step
+
+        def advance(tau: FloatArray) -> None:
+            ctrl[:] = tau
+            mj_step(model, data, nstep=n)
+            plant._kinematics_stale = True
+
+        return advance
 
     def _kinematics(self) -> None:
         """Poses consistent with the current qpos (after a step, they are one sub-step old)."""
@@ -337,4 +385,4 @@ class Plant:
         return float(self.data.qpos[self._wall_qpos])
 
 
-__all__ = ["DEFAULT_K_ENV", "DEFAULT_WALL_X", "Plant", "PlantConfig", "build_mjcf"]
+__all__ = ["DEFAULT_K_ENV", "DEFAULT_WALL_X", "Plant", "PlantConfig", "Recording", "build_mjcf"]

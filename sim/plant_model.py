@@ -27,6 +27,7 @@ to compute many tool poses at once (the loop's trace).
 
 from __future__ import annotations
 
+import ctypes
 import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
@@ -61,12 +62,59 @@ _SOLIMP = "0.95 0.99 0.0005"
 INTEGRATOR = "Euler"
 #: MuJoCo options that change cost, not results: constraint islands only pay off for many
 #: independent contacts (here: one); measured bitwise the same nominal runs without them.
+#: Measured and not taken (session 3, ``mj_step`` from the same recorded states, none beyond
+#: ±0.2 µs of noise per 1 ms cycle of ≈ 8 µs): disabling filterparent, midphase, warmstart,
+#: autoreset, native CCD, refsafe or sensors; a dense Jacobian; 20 solver iterations; no light;
+#: the tip body fused into its parent (−0.09 µs). MuJoCo 4's stage timers run regardless.
 DISABLE = ("mjDSBL_ISLAND",)
 #: Constraint solver. PGS solves the same convex problem as the default Newton solver to the
 #: same tolerance (``opt.tolerance`` 1e-8); with the one frictionless contact and the joint
 #: limits of this model it is cheaper (≈ 0.4 µs per physics step). Measured on the nominal
 #: runs: joint positions within 1e-8 rad of Newton's, every metric within 2e-5 relative.
 SOLVER = "PGS"
+
+
+def _zero_clock() -> float:
+    """A clock that always reads 0 (compiled by :func:`quiet_stage_timers`)."""
+    return 0.0
+
+
+_QUIET: list[Any] = []  # [compiled cfunc, its ctypes pointer]: kept alive while installed
+
+
+def quiet_stage_timers() -> bool:
+    """Stop MuJoCo's per-stage profiling clock (``data.timer``), unless a clock is set.
+
+    Without an ``mjcb_time`` callback, MuJoCo 4 reads the system clock around every stage of
+    its pipeline: about 60 reads per 1 ms control cycle here, ≈ 1.3 µs of the ≈ 8 µs that the
+    two physics steps cost (measured from the same recorded states). Nothing in forceguard
+    reads ``data.timer``, so this installs a compiled clock (a numba ``cfunc``) that reads 0:
+    the stage timers then stay at 0, and the physics is untouched (bitwise, checked by a test).
+    MuJoCo's callback is process-wide: a clock already set with ``mujoco.set_mjcb_time`` is
+    kept, and setting one afterwards replaces this one (profiling works as before).
+
+    Returns:
+        Whether the zero clock is installed (False: a clock was set, or the compiled code is
+        off: ``FORCEGUARD_KERNELS=0`` or numba missing).
+    """
+    current = mujoco.get_mjcb_time()
+    if _QUIET and current is _QUIET[1]:
+        return True
+    if current is not None:
+        return False
+    if not _QUIET:
+        from controllers.kernels import jit
+
+        if not jit.ENABLED:  # FORCEGUARD_KERNELS=0 (or no numba): nothing compiled at all
+            return False
+        import numba
+        compiled = numba.cfunc(numba.float64(), cache=True)(_zero_clock)
+        address = compiled.address
+        if address is None:  # pragma: no cover - a compiled cfunc always has one
+            return False
+        _QUIET[:] = [compiled, ctypes.cast(address, ctypes.CFUNCTYPE(ctypes.c_double))]
+    mujoco.set_mjcb_time(_QUIET[1])
+    return True
 
 
 @dataclass(frozen=True)
@@ -253,7 +301,9 @@ class ToolChain:
 
         Per joint, R ← R · R_body · (I + sin θ K + (1 − cos θ) K²) (Rodrigues) and
         p ← p + R · offset, then the site's offset and rotation: the same numbers as
-        ``mj_kinematics`` row by row, up to round-off (checked by a test).
+        ``mj_kinematics`` row by row, up to round-off (checked by a test). The N rotations are
+        kept stacked as one (3N, 3) matrix, so that each product with a constant matrix is one
+        BLAS call: R · Rⱼ = R + sin θ (R K) + (1 − cos θ)(R K²).
 
         Args:
             q: Joint positions, shape (N, 6) [rad].
@@ -268,17 +318,20 @@ class ToolChain:
         if qa.ndim != 2 or qa.shape[1] != 6:
             raise ConfigError("q", qa.shape, "must have shape (N, 6)")
         n = qa.shape[0]
-        R = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
+        R = np.tile(np.eye(3), (n, 1))  # (3N, 3): rows 3k…3k+2 are the k-th rotation
         p = np.zeros((n, 3))
         for offset, rot, K, K2, adr in self.links:
-            p += R @ offset
+            p += (R @ offset).reshape(n, 3)
             R = R @ rot
             th = qa[:, adr]
-            Rj = np.eye(3) + np.sin(th)[:, None, None] * K + (1.0 - np.cos(th))[:, None, None] * K2
-            R = R @ Rj
-        p += R @ self.site_pos
-        R = R @ self.site_rot
-        return p, R
+            RK = R @ K
+            RK.reshape(n, 9)[:] *= np.sin(th)[:, None]
+            RK2 = R @ K2
+            RK2.reshape(n, 9)[:] *= (1.0 - np.cos(th))[:, None]
+            R += RK
+            R += RK2
+        p += (R @ self.site_pos).reshape(n, 3)
+        return p, (R @ self.site_rot).reshape(n, 3, 3)
 
 
 __all__ = [
@@ -293,4 +346,5 @@ __all__ = [
     "PlantConfig",
     "ToolChain",
     "build_mjcf",
+    "quiet_stage_timers",
 ]

@@ -194,11 +194,12 @@ class CircleTask:
     def references(self, times: Sequence[float]) -> list[CartesianReference]:
         """The references at many times at once: ``[reference(t) for t in times]``, bitwise.
 
-        The phase and its cos/sin are evaluated per time exactly as :meth:`reference` does
-        (Python floats, ``math.cos``/``math.sin``); the arithmetic that follows is done on whole
-        columns, elementwise in the same order (IEEE operations on the same operands: the same
-        results). Each reference's arrays are read-only rows of three (N, 3)/(N, 6) blocks: a
-        third of :meth:`reference`'s cost per time (the loop asks for blocks of cycles).
+        The phase is evaluated on the whole column of times with the same IEEE operations, in
+        the same order, as :meth:`phase` does per time (each branch computed everywhere, the
+        right one selected), and its cos/sin per time with ``math.cos``/``math.sin`` as
+        :meth:`reference` does: the same results. Each reference's arrays are read-only rows
+        of three (N, 3)/(N, 6) blocks: a fraction of :meth:`reference`'s cost per time (the
+        loop asks for blocks of cycles).
 
         Args:
             times: Times [s], any order.
@@ -207,13 +208,29 @@ class CircleTask:
             One reference per time.
         """
         n = len(times)
-        x, yc, zc, r, _ = self._consts
-        phase, cos, sin = self.phase, math.cos, math.sin
-        rows = []
-        for t in times:
-            phi, dphi, ddphi = phase(t)
-            rows.append((cos(phi), sin(phi), dphi, ddphi))
-        cph, sph, dph, ddph = np.array(rows, dtype=np.float64).reshape(n, 4).T
+        x, yc, zc, r, omega = self._consts
+        settle, ramp = self.settle, self.ramp
+        t = np.array(times, dtype=np.float64).reshape(n)
+        with np.errstate(over="ignore", invalid="ignore"):  # branches not selected may overflow
+            tau = (t - settle) / ramp
+            t2 = tau * tau
+            t3 = t2 * tau
+            ramping = (tau > 0.0) & (tau < 1.0)
+            steady = ~(tau <= 0.0) & ~(tau < 1.0)  # also NaN, as phase()'s final branch
+            phi = np.where(
+                ramping,
+                omega * ramp * (t2 * t2 * (2.5 - 3.0 * tau + t2)),
+                np.where(steady, omega * (ramp * 0.5 + (t - settle - ramp)), 0.0),
+            )
+            dph = np.where(
+                ramping,
+                omega * (t3 * (10.0 - 15.0 * tau + 6.0 * t2)),
+                np.where(steady, omega, 0.0),
+            )
+            ddph = np.where(ramping, omega * (30.0 * t2 * (1.0 - 2.0 * tau + t2)) / ramp, 0.0)
+        phis = phi.tolist()
+        cph = np.fromiter(map(math.cos, phis), np.float64, n)
+        sph = np.fromiter(map(math.sin, phis), np.float64, n)
         pos = np.empty((n, 3))
         pos[:, 0] = x
         pos[:, 1] = yc + r * cph
@@ -232,7 +249,12 @@ class CircleTask:
         append = out.append
         for p, v, a in zip(pos, vel, acc, strict=True):
             ref: CartesianReference = _new(CartesianReference)
-            ref.__dict__.update(position=p, rotation=rot, velocity=v, acceleration=a, wrench=wrench)
+            rd = ref.__dict__
+            rd["position"] = p
+            rd["rotation"] = rot
+            rd["velocity"] = v
+            rd["acceleration"] = a
+            rd["wrench"] = wrench
             append(ref)
         return out
 
