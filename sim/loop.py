@@ -23,6 +23,7 @@ The run stops early when the robot diverges (non-finite state, a joint faster th
 
 from __future__ import annotations
 
+import gc
 import math
 from dataclasses import dataclass, field, fields
 from itertools import repeat
@@ -139,6 +140,11 @@ def simulate(
 ) -> Trace:
     """Run the closed loop for ``duration`` seconds from the plant's current state.
 
+    Python's cyclic garbage collector is paused while the loop runs (and restored after, also
+    on an exception): the loop's objects are freed by reference counting, and a full
+    collection landing in a run scans every object of the process (≈ 36 ms here, measured:
+    ≈ 1 µs per cycle of a 5.5 s run on average, and an outlier cycle of that length).
+
     Args:
         plant: The plant, already reset to the start state.
         controller: Any :class:`~controllers.types.Controller` (guarded or not).
@@ -152,6 +158,24 @@ def simulate(
     """
     if not (math.isfinite(duration) and duration > 0):
         raise ValueError(f"duration must be a finite number > 0 [s], got {duration!r}")
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _run(plant, controller, task, duration, hooks, scheme)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _run(
+    plant: Plant,
+    controller: Controller,
+    task: Task,
+    duration: float,
+    hooks: LoopHooks | None,
+    scheme: str,
+) -> Trace:
+    """:func:`simulate`'s loop (arguments checked)."""
     n = max(1, round(duration / plant.control_period))
     # The true state and wrench go straight into preallocated rows (the values handed to the
     # controller are read-only views of them); the torque row is copied (a controller's torque

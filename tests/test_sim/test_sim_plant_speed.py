@@ -160,3 +160,40 @@ def test_quiet_stage_timers_keep_the_physics_and_leave_a_user_clock_alone() -> N
     finally:
         mujoco.set_mjcb_time(None)
         quiet_stage_timers()
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_the_loop_pauses_the_garbage_collector_and_restores_it(plant: Plant, enabled: bool) -> None:
+    import gc
+
+    task = make_task("modified-admittance")
+    seen: list[bool] = []
+
+    class Probe:
+        def __init__(self) -> None:
+            self.inner = make_scheme("modified-admittance", plant.robot)
+
+        def compute(self, state, reference, wrench):  # type: ignore[no-untyped-def]
+            seen.append(gc.isenabled())
+            return self.inner.compute(state, reference, wrench)
+
+        def reset(self) -> None:
+            self.inner.reset()
+
+    class Boom(Probe):
+        def compute(self, state, reference, wrench):  # type: ignore[no-untyped-def]
+            raise RuntimeError("a controller bug")
+
+    was = gc.isenabled()
+    try:
+        (gc.enable if enabled else gc.disable)()
+        plant.reset(task.q0)
+        simulate(plant, Probe(), task, 0.01)
+        assert seen and not any(seen)  # paused during the loop
+        assert gc.isenabled() == enabled  # and restored
+        plant.reset(task.q0)
+        with pytest.raises(RuntimeError):
+            simulate(plant, Boom(), task, 0.01)
+        assert gc.isenabled() == enabled  # restored on an exception too
+    finally:
+        (gc.enable if was else gc.disable)()
