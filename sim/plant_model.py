@@ -108,6 +108,7 @@ def quiet_stage_timers() -> bool:
         if not jit.ENABLED:  # FORCEGUARD_KERNELS=0 (or no numba): nothing compiled at all
             return False
         import numba
+
         compiled = numba.cfunc(numba.float64(), cache=True)(_zero_clock)
         address = compiled.address
         if address is None:  # pragma: no cover - a compiled cfunc always has one
