@@ -8,7 +8,9 @@ variable level, then- and else-edges, an edge being ``2·node + complemented``; 
 terminal *true*) so that probability, cut-set and importance passes run without wrapper calls.
 Static variable orders (breadth- and depth-first) are tried in turn under a node budget
 (:data:`ATTEMPTS`); the last resort builds with CUDD's dynamic reordering (sifting) and
-exports every module once, under the final order, relabelling the levels.
+exports every module once, under the final order, relabelling the levels. Under a time limit
+the two expensive attempts run in a forked child process killed at the deadline
+(:mod:`~safety.fta.isolate`), since one CUDD operation cannot be interrupted.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import numpy as np
 
 from safety.fta.errors import AnalysisError, BudgetExceededError
 from safety.fta.formula import Graph, find_modules
+from safety.fta.isolate import ChildError, DeadlineError, can_fork, run_forked
 from safety.fta.order import variable_order
 
 
@@ -209,8 +212,10 @@ def compile_bdd(
     smaller on the 200-event tree and on edf9204. The last resort is the depth-first order
     with CUDD's sifting, bounded by ``node_limit`` (through CUDD's memory limit, as the
     static attempts) and by ``time_limit`` over all the attempts together. The clock is read
-    after every gate's BDD: one CUDD operation is not interrupted, so the limit can be
-    overrun by the longest single operation (≈ 1 s on the Aralia trees das9701/nus9601).
+    after every gate's BDD; one CUDD operation cannot be interrupted, so the two expensive
+    attempts (the 4 M-node one and sifting) run in a forked child process that is killed at
+    the deadline (:mod:`~safety.fta.isolate`): the limit is hard (to a few ms), where the
+    platform has ``fork``.
 
     Args:
         graph: The graph (from :func:`~safety.fta.formula.build_graph`).
@@ -240,9 +245,11 @@ def compile_bdd(
         last = kind == "sift"
         try:
             order = variable_order(graph, modules, kind)
-            out = _compile(
-                graph, modules, order, keep_top, budget or node_limit, last, deadline, last
-            )
+            args = (graph, modules, order, keep_top, budget or node_limit, last, deadline, last)
+            if deadline is not None and not keep_top and (last or budget > NODE_BUDGET):
+                out = _compile_isolated(args, deadline)
+            else:
+                out = _compile(*args)
             out.order_kind = kind
             return out
         except _OverBudgetError as exc:
@@ -277,6 +284,22 @@ NODE_BUDGET = 50_000  # budgets up to this are checked after every gate, larger 
 #: ``BDD.statistics()``) and as a fixed slack [B].
 BYTES_PER_BUDGET_NODE = 256
 SLACK_BYTES = 16 * 2**20
+
+
+def _compile_isolated(args: tuple[Any, ...], deadline: float) -> CompiledBdd:
+    """:func:`_compile` in a forked child killed at ``deadline`` (a hard time limit).
+
+    Used for the expensive attempts only (one of their CUDD operations can run for minutes);
+    without ``fork`` it runs in-process, the limit then being checked between gates.
+    """
+    if not can_fork():  # pragma: no cover - Windows
+        return _compile(*args)
+    try:
+        return run_forked(lambda: _compile(*args), deadline)
+    except DeadlineError:
+        raise _TimeUpError(-1) from None
+    except ChildError as exc:
+        raise AnalysisError(f"the BDD build failed in its child process: {exc}") from None
 
 
 def _memory_cap(bdd: Any, budget: int) -> int:
@@ -382,7 +405,7 @@ def _compile(
             ins.append(f if a > 0 else ~f)
         try:
             result = _gate_function(bdd, graph.gate_op[i], ins, graph.gate_k[i])
-        except RuntimeError as exc:  # CUDD's memory limit: the order is too poor
+        except (RuntimeError, ValueError) as exc:  # CUDD's memory limit (ite: a NULL node)
             if not budget:
                 f = ins = None  # type: ignore[assignment]  # (see the abandon branch below)
                 raise AnalysisError(f"CUDD ran out of memory building the BDD: {exc}") from exc

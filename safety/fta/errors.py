@@ -56,7 +56,8 @@ class BudgetExceededError(AnalysisError):
         top: Id of the top event ("" when not known where it was raised).
         time_limit: The wall-time limit [s] (0: none).
         node_limit: The node limit of the last attempt (0: none).
-        nodes: Live BDD nodes when the computation was abandoned.
+        nodes: Live BDD nodes when the computation was abandoned (−1: not known, the build
+            was stopped in a child process).
         elapsed: Wall time spent [s].
     """
 
@@ -76,7 +77,9 @@ class BudgetExceededError(AnalysisError):
         what = f"top event {top!r}: " if top else ""
         super().__init__(
             f"{what}exact probability not reached within {' / '.join(limits) or 'the budget'}"
-            f" ({elapsed:.1f} s spent); the BDD reached {nodes} nodes; try --time-limit 0"
+            f" ({elapsed:.1f} s spent); "
+            + (f"the BDD reached {nodes} nodes" if nodes >= 0 else "the BDD build was stopped")
+            + "; try --time-limit 0"
             " or an approximation (--approximate)"
         )
 

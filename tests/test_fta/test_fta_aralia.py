@@ -53,8 +53,12 @@ ARALIA_SLOW = {"cea9601", "edf9203", "edf9204", "edfpa14b"}
 #: (das9701: 42 s on an idle core, depth-first order under the 4 M-node budget, 737 557
 #: BDD nodes; > 300 s when the machine was loaded), marked ``slow``.
 ARALIA_LONG = {"das9701"}
-#: Trees whose exact probability is still out of reach: no BDD within 300 s here, static or
-#: sifted order (nus9601: a 1423-input top module).
+#: Trees whose exact probability is still out of reach (SCRAM's BDD neither finishes in
+#: 120 s). nus9601: a 1423-input top module of depth 52 whose large sub-DAGs overlap almost
+#: entirely. None of these finished here within 300 s (the SDD: 7 min): the BDD attempts
+#: (static orders, a FORCE order, sifting, single-use inputs grouped into modules), Shannon
+#: decomposition on shared events with re-modularisation and cached cofactors, Ganak (exact
+#: weighted model counting on the Tseitin CNF), an SDD with dynamic vtree minimisation.
 ARALIA_UNSOLVED = {"nus9601"}
 #: Trees where the BDD without modules is also cheap (≤ 1 s): compared with the modular one.
 NO_MODULES_CHEAP = {"baobab2", "chinese", "das9201", "das9202", "das9203", "das9204", "ftr10"}

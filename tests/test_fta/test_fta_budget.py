@@ -138,3 +138,62 @@ def test_approximation_matches_exact_cut_sets_on_coherent_aralia(order: int) -> 
     np.testing.assert_allclose(
         approx.probability_mcub, exact.probability_mcub, atol=ATOL, rtol=RTOL
     )
+
+
+def _k_of_n_tree(path: Path, k: int, n: int, p: float) -> Path:
+    events = "".join(f'<basic-event name="e{i}"/>' for i in range(n))
+    data = "".join(
+        f'<define-basic-event name="e{i}"><float value="{p}"/></define-basic-event>'
+        for i in range(n)
+    )
+    path.write_text(
+        '<?xml version="1.0"?><opsa-mef><define-fault-tree name="K">'
+        f'<define-gate name="top"><atleast min="{k}">{events}</atleast></define-gate>'
+        f"</define-fault-tree><model-data>{data}</model-data></opsa-mef>"
+    )
+    return path
+
+
+def test_operation_refused_by_cudds_memory_cap_falls_through_to_the_next_attempt(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A budgeted attempt whose CUDD operation fails under the memory cap (``ite`` of a
+    k-of-n gate gives a NULL node: ValueError) is abandoned for the next attempt."""
+    import math
+
+    import safety.fta.bdd as bdd_mod
+
+    k, n, p = 60, 120, 0.5  # a 3 600-node threshold BDD: CUDD must grow its tables
+    exact = sum(math.comb(n, j) * p**j * (1 - p) ** (n - j) for j in range(k, n + 1))
+    monkeypatch.setattr(bdd_mod, "_memory_cap", lambda _bdd, _budget: 1)  # [B]: growth fails
+    monkeypatch.setattr(bdd_mod, "ATTEMPTS", (("bfs", 10**6), ("dfs", 10**6), ("sift", 0)))
+    got = analyze(read_mef([_k_of_n_tree(tmp_path / "k.xml", k, n, p)]), limit_order=0)
+    assert got.statistics["variable_order"] == "sift"
+    assert got.probability is not None
+    np.testing.assert_allclose(got.probability, exact, atol=ATOL, rtol=RTOL)
+
+
+#: Wall time past ``--time-limit`` allowed for the hard limit [s]: parsing and preprocessing
+#: nus9601 (≈ 0.3 s idle), forking, killing and reaping the child, on a loaded 2-core machine.
+HARD_LIMIT_SLACK = 4.0
+
+
+def test_time_limit_is_hard_inside_one_long_cudd_operation() -> None:
+    """nus9601's expensive attempts spend minutes in single CUDD operations (one > 24 min);
+    they run in a child process killed at the deadline, so the limit holds."""
+    import time
+
+    from safety.fta.isolate import can_fork
+
+    base = Path(__file__).resolve().parents[3] / "shared" / "fta-bench" / "input" / "Aralia"
+    if not (base / "nus9601.xml").exists():
+        pytest.skip("fta-bench absent")
+    if not can_fork():
+        pytest.skip("no os.fork: the limit is checked between gates only")
+    limit = 4.0  # [s]
+    start = time.perf_counter()
+    with pytest.raises(BudgetExceededError) as info:
+        prepare(read_mef([base / "nus9601.xml"]), time_limit=limit)
+    assert time.perf_counter() - start < limit + HARD_LIMIT_SLACK
+    assert info.value.top == "r1"
+    assert "exact probability not reached within 4 s" in str(info.value)
