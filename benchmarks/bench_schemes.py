@@ -12,7 +12,8 @@ cache, not the solver.
 
 Real-time factor (RTF) = simulated s / wall s of :func:`sim.loop.simulate` on each scheme's
 nominal circle task (5.5 s simulated, no hooks, trace recorded), at the stated control period
-and physics timestep, median of ``--repeat`` runs; ``bare plant`` is the plant alone
+and physics timestep, median of 3 × ``--repeat`` runs with the schemes interleaved (noise
+bursts of the shared machine spread over all schemes); ``bare plant`` is the plant alone
 (``state()``, ``wrench()``, ``step()``) replaying the modified hybrid's torques. Beside the
 wall-clock RTF, ``cpu RTF`` uses the process's CPU time (``time.process_time``), which other
 processes on a shared machine inflate less; the load average is printed with the figures.
@@ -68,17 +69,29 @@ def _record(plant: Plant, scheme: str, task) -> list:  # type: ignore[no-untyped
     return rec.inputs
 
 
-def _loop_rtf(plant: Plant, ctrl, task, repeat: int) -> tuple[float, float]:  # type: ignore[no-untyped-def]
-    walls, cpus = [], []
+def _loop_rtfs(plant: Plant, robot, repeat: int) -> tuple[dict[str, float], dict[str, float]]:  # type: ignore[no-untyped-def]
+    """Closed-loop RTF per scheme, the schemes interleaved (one run of each per repeat).
+
+    Interleaving spreads the shared machine's noise bursts over every scheme instead of
+    concentrating one burst on the scheme that happens to run then; medians per scheme.
+    """
+    ctrls = {s: make_scheme(s, robot) for s in SCHEMES}
+    tasks = {s: make_task(s) for s in SCHEMES}
+    walls: dict[str, list[float]] = {s: [] for s in SCHEMES}
+    cpus: dict[str, list[float]] = {s: [] for s in SCHEMES}
     for _ in range(repeat):
-        ctrl.reset()
-        plant.reset(task.q0)
-        w0, c0 = time.perf_counter(), time.process_time()
-        simulate(plant, ctrl, task, task.nominal_duration)
-        walls.append(time.perf_counter() - w0)
-        cpus.append(time.process_time() - c0)
-    d = task.nominal_duration
-    return d / statistics.median(walls), d / statistics.median(cpus)
+        for s in SCHEMES:
+            ctrl, task = ctrls[s], tasks[s]
+            ctrl.reset()
+            plant.reset(task.q0)
+            w0, c0 = time.perf_counter(), time.process_time()
+            simulate(plant, ctrl, task, task.nominal_duration)
+            walls[s].append(task.nominal_duration / (time.perf_counter() - w0))
+            cpus[s].append(task.nominal_duration / (time.process_time() - c0))
+    return (
+        {s: statistics.median(v) for s, v in walls.items()},
+        {s: statistics.median(v) for s, v in cpus.items()},
+    )
 
 
 def _bare_rtf(plant: Plant, task, taus: np.ndarray, repeat: int) -> tuple[float, float]:  # type: ignore[no-untyped-def]
@@ -110,14 +123,12 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
     }
     compute: dict[str, float] = {}
     compute_py: dict[str, float] = {}
-    loop: dict[str, float] = {}
-    loop_cpu: dict[str, float] = {}
     per_call: dict[str, float] = {}
     for scheme in SCHEMES:
         task = make_task(scheme)
-        ctrl = make_scheme(scheme, robot)
         inputs = _record(plant, scheme, task)
-        means, means_py = [], []
+        means: list[float] = []
+        means_py: list[float] = []
         for _ in range(repeat):
             # the compiled step (the default) and the Python path, side by side; one call
             # first, so that loading the compiled code from its cache is not timed
@@ -143,7 +154,8 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         compute[scheme] = statistics.median(means)
         compute_py[scheme] = statistics.median(means_py)
         per_call[scheme] = statistics.median(calls) / 1e3
-        loop[scheme], loop_cpu[scheme] = _loop_rtf(plant, ctrl, task, repeat)
+    # the closed loops after the compute timings, interleaved (3× the repeats: 0.13 s each)
+    loop, loop_cpu = _loop_rtfs(plant, robot, 3 * repeat)
     task = make_task("modified-hybrid")
     plant.reset(task.q0)
     taus = simulate(plant, make_scheme("modified-hybrid", robot), task, task.nominal_duration).tau
