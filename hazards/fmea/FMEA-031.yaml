@@ -1,0 +1,44 @@
+schema_version: '1'
+uid: FMEA-031
+revision: 1
+status: proposed
+active: true
+title: 'Controller computer and timing: Compiled control step differs from the verified law'
+item: Controller computer and timing
+function: Run the control law and the monitors every 1 ms
+failure_mode: Compiled control step differs from the verified law
+causes:
+- Defect in the numba kernels (controllers/kernels) that the Python reference path does not have
+- Compiler or machine-code cache fault (a stale or corrupted on-disk cache, a numba/llvmlite bug)
+- A rare case wrongly taken by the compiled path instead of being handed back to the Python path
+local_effect: Wrong joint torque command while the inputs are valid
+next_higher_effect: The arm tracks a wrong path or the force loop misbehaves
+end_effect: Unintended motion, excessive contact force or loss of position control
+hazards:
+- {uid: HZ-009, fingerprint: HFm9d0-41IWi1rd5KFNGBC7UXw4Q4K1i9b3HHpcuC-8}
+- {uid: HZ-011, fingerprint: qrz7j0xjqcdL729Q3dyIK_waBDpfmpgBzp7J59OgRl8}
+- {uid: HZ-001, fingerprint: obrHK08lzC_uSX4C2E_nTB7E-sUocOFjkTwJc47gRQ0}
+detection_method: The monitors judge the measured result, not the law (tracking error, speeds, force,
+  torque); they do not run compiled code (monitors/ is numpy and Python only)
+prevention_controls:
+- Property tests hold the compiled step to the Python path and to a plain NumPy reference over random
+  state sequences, through singular, out-of-limit and contact-switching steps (tests/test_schemes/test_schemes_kernels.py,
+  tests/test_schemes/test_schemes_reference.py)
+- The compiled code only covers the common case; every rare case returns a status and the Python path
+  computes the whole step
+- The cache is keyed by the source file; FORCEGUARD_KERNELS=0 or use_compiled(False) runs the Python
+  path only
+detection_controls:
+- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
+- {uid: SF-TORQUE-LIMIT, fingerprint: iFDkNb5xeNOtwgFGo6mGf8xg-iIEloTlPPOsVzb6v-I}
+faults: []
+ratings:
+  severity: 9
+  occurrence: 2
+  detection: 4
+actions:
+- Run the kernel property tests on every target machine and numba upgrade before release
+action_owner: software lead
+action_status: open
