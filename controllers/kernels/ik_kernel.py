@@ -17,6 +17,8 @@ from __future__ import annotations
 import math
 
 from controllers.kernels.jit import njit
+from controllers.robot.ik import WRIST_SINGULAR_EPS
+from controllers.robot.ik_near import MAX_NEAR
 from controllers.types import FloatArray
 
 #: Status: solved; ``out`` holds the nearest solution.
@@ -26,11 +28,10 @@ GENERAL = 1
 
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
-# controllers.robot.ik.WRIST_SINGULAR_EPS (kept equal by a test; importing it here would
-# import the Python solver into every compiled module's globals)
-_WRIST_EPS = 1e-10
-# controllers.robot.ik_near.MAX_NEAR (kept equal by a test)
-_MAX_NEAR = 1.0e3
+# the Python solver's own thresholds, by name in the compiled code (numba freezes module-level
+# floats into the machine code)
+_WRIST_EPS = WRIST_SINGULAR_EPS
+_MAX_NEAR = MAX_NEAR
 
 
 @njit

@@ -15,6 +15,7 @@ import math
 
 from controllers.kernels.ik_kernel import GENERAL, SOLVED, ik_near
 from controllers.kernels.jit import njit
+from controllers.schemes.rotation import SMALL_ANGLE
 from controllers.types import FloatArray
 
 #: ``prm`` indices of the shared head.
@@ -32,8 +33,6 @@ P_FAMILY = 27  # first index of the family's own parameters
 FALLBACK = 1
 #: Status: computed.
 DONE = SOLVED
-
-_SMALL = 1e-7  # controllers.schemes.rotation._SMALL
 
 
 @njit
@@ -55,7 +54,7 @@ def so3_log(
     wy = e02 - e20
     wz = e10 - e01
     theta = math.acos(cos_t)
-    if theta < _SMALL:
+    if theta < SMALL_ANGLE:
         return 0.5 * wx, 0.5 * wy, 0.5 * wz
     if math.pi - theta > 1e-4:
         k = theta / (2.0 * math.sin(theta))

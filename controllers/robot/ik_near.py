@@ -15,6 +15,7 @@ import numpy as np
 from controllers.errors import InputError
 from controllers.robot.checks import ROTATION_TOL, pose_flat
 from controllers.robot.ik import WRIST_SINGULAR_EPS, PumaIK
+from controllers.types import FloatArray
 
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
@@ -36,7 +37,8 @@ class NearestIK(PumaIK):
     Python; with the kernels off (``FORCEGUARD_KERNELS=0``) everything runs in Python.
     """
 
-    _kernel: Any = None  # the compiled path: None until loaded, False when off
+    _kernel: Any = None  # the compiled path on lists: None until loaded, False when off
+    _kernel_rp: Any = False  # the compiled path on (R, p) arrays (loaded with _kernel)
     _c: Any = None
 
     def solve_near(self, pose: list[float], near: list[float], checked: bool = True) -> list[float]:
@@ -71,15 +73,41 @@ class NearestIK(PumaIK):
                 return sol
         return self._solve_near_py(pose, near)
 
+    def solve_near_arrays(
+        self, R: FloatArray, p: FloatArray, near: FloatArray
+    ) -> list[float] | None:
+        """The compiled common path for a pose given as arrays, or None for the Python path.
+
+        Args:
+            R: Rotation, (3, 3) float64, known to be a rotation (not checked).
+            p: Position, (3,) float64 [m].
+            near: (6,) float64 [rad].
+
+        Returns:
+            The solution nearest ``near`` (as :meth:`solve_near`), or None when the kernels are
+            off or the pose or ``near`` needs the Python path (which checks and raises).
+        """
+        if self._kernel is None:
+            self._load_kernel()
+        kern = self._kernel_rp
+        if kern is False:
+            return None
+        out = _empty(6)
+        if kern(self._c, R, p, near, out) != 0:
+            return None
+        sol: list[float] = out.tolist()
+        return sol
+
     def _load_kernel(self) -> Any:
-        """The compiled common path (:mod:`controllers.kernels.ik_kernel`), or False if off."""
+        """The compiled common paths (:mod:`controllers.kernels.ik_kernel`), or False if off."""
         from controllers.kernels import jit  # lazy: `import controllers` loads no numba
 
         kern: Any = False
+        self._kernel_rp = False
         if jit.ENABLED:
-            from controllers.kernels.ik_kernel import ik_near_flat
+            from controllers.kernels.ik_kernel import ik_near_flat, ik_near_rp
 
-            kern = ik_near_flat
+            kern, self._kernel_rp = ik_near_flat, ik_near_rp
             self._c = np.array(self.constants)
         self._kernel = kern
         return kern

@@ -30,7 +30,6 @@ from controllers.types import FloatArray
 _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
 _array = np.array
-_empty = np.empty
 _SHAPE3 = (3,)
 _SHAPE6 = (6,)
 _SHAPE33 = (3, 3)
@@ -275,38 +274,14 @@ class Puma560:
             UnreachablePose: If no configuration reaches the pose.
             InputError: If ``position`` or ``near`` is not finite, or ``near`` is corrupt.
         """
-        kern = self._ik_ref_kernel
-        if kern is None:
-            kern = self._load_ik_ref_kernel()
-        if (
-            kern is not False
-            and near.shape == _SHAPE6
-            and rotation.shape == _SHAPE33
-            and position.shape == _SHAPE3
-        ):
-            out = _empty(6)
-            if kern(self._ik_c, rotation, position, near, out) == 0:
-                sol: list[float] = out.tolist()
+        if near.shape == _SHAPE6 and rotation.shape == _SHAPE33 and position.shape == _SHAPE3:
+            sol = self._ik.solve_near_arrays(rotation, position, near)
+            if sol is not None:
                 return sol
         pose = np.eye(4)
         pose[:3, :3] = rotation
         pose[:3, 3] = position
         return self.ik_near_list(pose.ravel().tolist(), np.asarray(near, dtype=float).tolist())
-
-    _ik_ref_kernel: Any = None  # the compiled solver: None until loaded, False when off
-    _ik_c: Any = None
-
-    def _load_ik_ref_kernel(self) -> Any:
-        from controllers.kernels import jit  # lazy: `import controllers` loads no numba
-
-        kern: Any = False
-        if jit.ENABLED:
-            from controllers.kernels.ik_kernel import ik_near_rp
-
-            kern = ik_near_rp
-            self._ik_c = np.array(self._ik.constants)
-        self._ik_ref_kernel = kern
-        return kern
 
     @property
     def ik_constants(self) -> FloatArray:

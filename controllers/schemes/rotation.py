@@ -14,7 +14,8 @@ import numpy as np
 
 from controllers.types import FloatArray
 
-_SMALL = 1e-7
+#: Below this angle [rad] the rotation vector is taken from the skew part alone.
+SMALL_ANGLE = 1e-7
 
 
 def rotation_error(R_ref: FloatArray, R: FloatArray) -> tuple[float, float, float]:
@@ -68,7 +69,7 @@ def so3_log(e: list[list[float]]) -> tuple[float, float, float]:
     wy = e[0][2] - e[2][0]
     wz = e[1][0] - e[0][1]
     theta = math.acos(cos_t)
-    if theta < _SMALL:
+    if theta < SMALL_ANGLE:
         return 0.5 * wx, 0.5 * wy, 0.5 * wz
     if math.pi - theta > 1e-4:
         k = theta / (2.0 * math.sin(theta))
@@ -107,7 +108,7 @@ def so3_exp(r: FloatArray) -> FloatArray:
         exp([r]×), shape (3, 3).
     """
     theta = float(np.linalg.norm(r))
-    if theta < _SMALL:
+    if theta < SMALL_ANGLE:
         K = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
         small: FloatArray = np.eye(3) + K
         return small
@@ -117,4 +118,4 @@ def so3_exp(r: FloatArray) -> FloatArray:
     return R
 
 
-__all__ = ["pose_rotation_error", "rotation_error", "so3_exp", "so3_log"]
+__all__ = ["SMALL_ANGLE", "pose_rotation_error", "rotation_error", "so3_exp", "so3_log"]

@@ -30,22 +30,6 @@ from controllers.schemes.laws import CustomaryLaw, ErrorLaw, ModifiedLaw, Scheme
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 
 
-def check_inputs(state: RobotState, wrench: Wrench) -> None:
-    """Refuse non-finite measurements (the reference is finite by construction).
-
-    Raises:
-        InputError: Naming ``state`` or ``wrench``.
-    """
-    # x − x is 0 for finite x and NaN for NaN/±inf; sums of Python floats are cheaper than
-    # np.isfinite on 6-vectors.
-    a = sum(state.q.tolist()) + sum(state.dq.tolist())  # ≈ 0.6 µs for all three checks
-    if a - a != 0.0:
-        raise InputError("state", "contains NaN or infinite joint values")
-    b = sum(wrench.vector.tolist())
-    if b - b != 0.0:
-        raise InputError("wrench", "contains NaN or infinite values")
-
-
 def measured(state: RobotState, wrench: Wrench) -> tuple[list[float], list[float], list[float]]:
     """The measurement as plain lists (θ, θ̇, wrench), refusing non-finite values.
 
@@ -58,7 +42,8 @@ def measured(state: RobotState, wrench: Wrench) -> tuple[list[float], list[float
     ql: list[float] = state.q.tolist()
     dql: list[float] = state.dq.tolist()
     wl: list[float] = wrench.vector.tolist()
-    # x − x is 0 for finite x and NaN for NaN/±inf (see check_inputs)
+    # x − x is 0 for finite x and NaN for NaN/±inf; sums of Python floats are cheaper than
+    # np.isfinite on 6-vectors (≈ 0.6 µs for all three checks)
     a = sum(ql) + sum(dql)
     if a - a != 0.0:
         raise InputError("state", "contains NaN or infinite joint values")
@@ -100,7 +85,7 @@ def solve(J: FloatArray, b: FloatArray) -> FloatArray:
         x: FloatArray = _solve1(J, b)
     except np.linalg.LinAlgError:  # pragma: no cover - the fallback `np.linalg.solve`
         x = np.full(b.shape, np.nan)
-    c = sum(x.tolist())  # cheaper than x @ x (see check_inputs)
+    c = sum(x.tolist())  # cheaper than x @ x (see measured)
     if c - c == 0.0:
         return x
     y: FloatArray = np.asarray(np.linalg.lstsq(J, b, rcond=None)[0], dtype=np.float64)
@@ -412,29 +397,10 @@ class SchemeBase:
         self.law.reset()
 
 
-def applied_force(wrench: Wrench) -> FloatArray:
-    """The force the tool applies to the environment, −F_sensed, shape (3,) [N]."""
-    f: FloatArray = -wrench.vector[:3]
-    return f
-
-
-def reference_pose(
-    reference: CartesianReference, position: FloatArray, out: FloatArray | None = None
-) -> FloatArray:
-    """4×4 pose with the reference's rotation and the given position [m] (into ``out``)."""
-    T = np.eye(4) if out is None else out
-    T[:3, :3] = reference.rotation
-    T[:3, 3] = position
-    return T
-
-
 __all__ = [
     "ModelTerms",
     "SchemeBase",
-    "applied_force",
-    "check_inputs",
     "measured",
-    "reference_pose",
     "solve",
     "solve_list",
     "target_pose",
