@@ -15,7 +15,6 @@ exact probability is checked against independent evidence that could contradict 
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import os
 import sys
@@ -28,13 +27,7 @@ from safety.fta import analyze, prepare, read_mef
 from safety.fta.expressions import EvalContext
 from safety.fta.model import FaultTreeModel
 
-_spec = importlib.util.spec_from_file_location(
-    "fta_bench", Path(__file__).with_name("fta_bench.py")
-)
-assert _spec and _spec.loader
-fta_bench = importlib.util.module_from_spec(_spec)
-sys.modules["fta_bench"] = fta_bench
-_spec.loader.exec_module(fta_bench)
+fta_bench = sys.modules["fta_bench"]  # the shared helper, loaded by conftest.py
 
 #: Monte Carlo samples per tree and the seed (derandomised: the same draw on every run).
 MC_SAMPLES = 40_000

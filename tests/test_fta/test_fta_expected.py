@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -14,13 +13,7 @@ from safety.fta import analyze, monte_carlo, prepare, prime_implicants, read_mef
 from safety.fta.prime import literal_names
 from safety.fta.uncertainty import probability_curve
 
-_spec = importlib.util.spec_from_file_location(
-    "fta_bench", Path(__file__).with_name("fta_bench.py")
-)
-assert _spec and _spec.loader
-fta_bench = importlib.util.module_from_spec(_spec)
-sys.modules["fta_bench"] = fta_bench
-_spec.loader.exec_module(fta_bench)
+fta_bench = sys.modules["fta_bench"]  # the shared helper, loaded by conftest.py
 
 #: Catch2's ``Approx`` default relative epsilon, used where SCRAM's test gives no tolerance.
 APPROX_REL = 1e-5 * 100  # Approx uses ε = 100 × float epsilon ≈ 1.2e-5; we allow 1e-3 relative
