@@ -51,24 +51,14 @@ def record(scheme: str, steps: int) -> tuple[Any, Inputs]:
     """
     from controllers import Puma560
     from controllers.schemes import make_scheme
-    from sim.loop import simulate
     from sim.plant import Plant, PlantConfig
+    from sim.replay import record_inputs
     from sim.task import make_task
 
     robot, plant, task = Puma560(), Plant(PlantConfig()), make_task(scheme)
     plant.reset(task.q0)
     ctl = make_scheme(scheme, robot)
-    inputs: Inputs = []
-
-    class Spy:
-        def compute(self, s: Any, r: Any, w: Any) -> Any:
-            inputs.append((s, r, w))
-            return ctl.compute(s, r, w)
-
-        def reset(self) -> None:
-            ctl.reset()
-
-    simulate(plant, Spy(), task, 1.6 + steps * plant.control_period)
+    inputs: Inputs = record_inputs(plant, ctl, task, 1.6 + steps * plant.control_period)
     return robot, inputs
 
 

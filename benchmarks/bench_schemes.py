@@ -39,6 +39,7 @@ from controllers import SCHEMES, make_scheme
 from controllers.schemes.servo import ModelTerms
 from sim.loop import REFERENCE_BLOCK, simulate
 from sim.plant import Plant, PlantConfig
+from sim.replay import record_inputs
 from sim.task import make_task
 
 
@@ -47,26 +48,9 @@ def _median_us(fn, number: int, repeat: int) -> float:  # type: ignore[no-untype
     return statistics.median(times) / number * 1e6
 
 
-class _Recorder:
-    """Wraps a controller and keeps every (state, reference, wrench) it is given."""
-
-    def __init__(self, inner: object) -> None:
-        self.inner = inner
-        self.inputs: list[tuple[object, object, object]] = []
-
-    def compute(self, state, reference, wrench):  # type: ignore[no-untyped-def]
-        self.inputs.append((state, reference, wrench))
-        return self.inner.compute(state, reference, wrench)  # type: ignore[attr-defined]
-
-    def reset(self) -> None:
-        pass
-
-
 def _record(plant: Plant, scheme: str, task) -> list:  # type: ignore[no-untyped-def,type-arg]
-    rec = _Recorder(make_scheme(scheme, plant.robot))
     plant.reset(task.q0)
-    simulate(plant, rec, task, task.nominal_duration)
-    return rec.inputs
+    return record_inputs(plant, make_scheme(scheme, plant.robot), task, task.nominal_duration)
 
 
 def _loop_rtfs(plant: Plant, robot, repeat: int) -> tuple[dict[str, float], dict[str, float]]:  # type: ignore[no-untyped-def]

@@ -99,24 +99,15 @@ def test_quick_and_passed_give_what_check_gives(steps):
 @functools.cache
 def recorded() -> list[tuple[Any, Any, Any]]:
     """The controller inputs of 0.9 s of the nominal modified-hybrid task (it makes contact)."""
-    from sim.loop import simulate
     from sim.plant import Plant, PlantConfig
+    from sim.replay import record_inputs
     from sim.task import make_task
 
     plant, task = Plant(PlantConfig()), make_task("modified-hybrid")
     plant.reset(task.q0)
-    ctl = make_scheme("modified-hybrid", ROBOT)
-    inputs: list[tuple[Any, Any, Any]] = []
-
-    class Spy:
-        def compute(self, s: Any, r: Any, w: Any) -> Any:
-            inputs.append((s, r, w))
-            return ctl.compute(s, r, w)
-
-        def reset(self) -> None:
-            ctl.reset()
-
-    simulate(plant, Spy(), task, 0.9)
+    inputs: list[tuple[Any, Any, Any]] = list(
+        record_inputs(plant, make_scheme("modified-hybrid", ROBOT), task, 0.9)
+    )
     return inputs
 
 
