@@ -114,7 +114,7 @@ class HybridController(SchemeBase):
                 if self._modified and self._st[3] != 0.0:
                     # in contact the law solved IK(X_D) near q for the reference's own pose
                     terms.ik_reference_of = reference
-                    terms.ik_reference = self._qref.tolist()
+                    terms.ik_reference = self._qref_list
                 return tau
         wl = wp
         st = self._st

@@ -249,9 +249,15 @@ class ModifiedLaw:
         c = getattr(self._robot, "ik_constants", None)
         return None if c is None else np.asarray(c, dtype=np.float64)
 
-    def remember(self, q_ref: FloatArray) -> None:
-        """Keep ``q_ref`` (6,) [rad] as the last reachable target (after a compiled step)."""
-        self._last = q_ref.tolist()
+    def remember(self, q_ref: FloatArray) -> list[float]:
+        """Keep ``q_ref`` (6,) [rad] as the last reachable target (after a compiled step).
+
+        Returns:
+            The kept copy, 6 floats (not modified afterwards: callers may share it).
+        """
+        last: list[float] = q_ref.tolist()
+        self._last = last
+        return last
 
     def _ik_near_arrays(self, pose: list[float], near: list[float]) -> list[float]:
         """``ik_near_list`` through the protocol's ``ik`` (a model without the list method)."""

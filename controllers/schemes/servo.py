@@ -145,7 +145,6 @@ class ModelTerms:
         self.q: FloatArray = np.zeros(6)
         self.dq: FloatArray = np.zeros(6)
         self.M: FloatArray = np.eye(6)
-        self.m_diag: FloatArray = np.ones(6)
         self.nle: FloatArray = np.zeros(6)
         self.J: FloatArray = np.eye(6)
         self.T: FloatArray = np.eye(4)
@@ -154,6 +153,11 @@ class ModelTerms:
         #: (``ik_reference``, 6 floats [rad]) — a guard asking the same question reuses it.
         self.ik_reference_of: CartesianReference | None = None
         self.ik_reference: list[float] | None = None
+
+    @property
+    def m_diag(self) -> FloatArray:
+        """The diagonal of M(θ), shape (6,) [kg·m²] (a read-only view of this update's ``M``)."""
+        return self.M.diagonal()
 
     @property
     def fast(self) -> bool:
@@ -169,15 +173,13 @@ class ModelTerms:
             m, d = self._model, self._data
             # Pinocchio returns fresh arrays here (checked by a test): no copies needed. Its
             # Python `crba` returns the full symmetric matrix (checked by a test).
-            self.M = M = self._crba(m, d, q)
-            self.m_diag = M.diagonal()
+            self.M = self._crba(m, d, q)
             self.nle = self._nle(m, d, q, dq)
             self.J = self._jac(m, d, q, self._fid, self._lwa)
             self.T = self._place(m, d, self._fid).homogeneous
             return
         robot = self._robot
         self.M = robot.mass_matrix(q)
-        self.m_diag = np.diagonal(self.M).copy()
         self.nle = robot.nonlinear_effects(q, dq)
         self.J = robot.jacobian(q)
         self.T = robot.fk(q)
@@ -210,6 +212,7 @@ class SchemeBase:
         self._prm: FloatArray = np.zeros(0)
         self._st: FloatArray = np.zeros(0)  # the family's state (the family sets it)
         self._qref = np.zeros(6)  # the compiled step's IK(X_ref) (modified law)
+        self._qref_list: list[float] = []  # the same, as the law keeps it (after a step)
         self._modified = False
         #: Steps the compiled step handed to the Python path (singular, boundary, out of
         #: limits), since construction.
@@ -313,7 +316,7 @@ class SchemeBase:
             return None
         if self._modified:
             law: Any = self.law  # a ModifiedLaw (checked in use_compiled)
-            law.remember(self._qref)
+            self._qref_list = law.remember(self._qref)
         return tau
 
     @property
