@@ -36,7 +36,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from monitors.base import Monitor
+from monitors.base import Monitor, within_band
 from monitors.error_bounds import CartesianErrorMonitor, JointErrorMonitor
 from monitors.finite import FiniteValuesMonitor
 from monitors.force import ContactForceMonitor
@@ -147,29 +147,15 @@ class PassScreen:
         if not (c0 <= p0 <= e0 and c1 <= p1 <= e1 and c2 <= p2 <= e2):
             return False
         band = self._joint_error
-        if band is not None:
+        if band is not None:  # JointErrorMonitor.quick's test
             ik = obs.ik_reference
-            if ik is None:
-                return False
-            i0, i1, i2, i3, i4, i5 = ik
-            m = -band
-            if not (
-                m <= i0 - q0 <= band and m <= i1 - q1 <= band and m <= i2 - q2 <= band
-                and m <= i3 - q3 <= band and m <= i4 - q4 <= band and m <= i5 - q5 <= band
-            ):  # fmt: skip
+            if ik is None or not within_band(ik, obs.q, band):
                 return False
         band = self._ik_jump
-        if band is not None:
+        if band is not None:  # IkJumpMonitor.quick's test
             ik, prev = obs.ik_reference, obs.ik_reference_prev
-            if ik is not None and prev is not None:
-                i0, i1, i2, i3, i4, i5 = ik
-                j0, j1, j2, j3, j4, j5 = prev
-                m = -band
-                if not (
-                    m <= i0 - j0 <= band and m <= i1 - j1 <= band and m <= i2 - j2 <= band
-                    and m <= i3 - j3 <= band and m <= i4 - j4 <= band and m <= i5 - j5 <= band
-                ):  # fmt: skip
-                    return False
+            if ik is not None and prev is not None and not within_band(ik, prev, band):
+                return False
         sing = self._singularity
         if sing is not None:  # SingularityMonitor.quick's test
             a2, a3, d4, mw, me, ms, mm = sing
