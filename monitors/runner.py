@@ -71,13 +71,11 @@ class MonitorRunner:
             called = [a(obs), b(obs), c(obs)]  # (no comprehension frame)
         else:
             called = [quick(obs) for quick in quicks]
-        results: Results
-        if screen(obs):
-            if called.count(None) == len(called):
-                return None
-            results = [None] * len(self.monitors)
-        else:  # something is near a limit: the covered monitors' exact path
-            results = [None] * len(self.monitors)
+        passed = screen(obs)
+        if passed and called.count(None) == len(called):
+            return None
+        results: Results = [None] * len(self.monitors)
+        if not passed:  # something is near a limit: the covered monitors' exact path
             for i, quick in self._covered:
                 results[i] = quick(obs)
         for i, r in zip(self._called, called, strict=True):
