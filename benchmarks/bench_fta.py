@@ -11,7 +11,10 @@
 * ``--aralia``: every tree of ``input/Aralia``, exact top-event probability only (limit order
   0: no cut sets), one fresh subprocess each with a ``--aralia-timeout`` cap (default 120 s):
   per-tree time [s] (parse + preprocessing + BDD + probability), BDD nodes, modules, the
-  attempt (variable order) that succeeded, and the totals.
+  attempt (variable order) that succeeded, and the totals;
+* ``--bounds S[,S...]``: the guaranteed interval of nus9601 (no exact BDD) after each search
+  time S [s], with the cut-set Bonferroni lower bound of its 12 cut sets of order ≤ 4, and the
+  same interval on Baobab1 (exact value known) as a check.
 
 The benchmark folder is ``../shared/fta-bench`` next to the repository or
 ``$FORCEGUARD_FTA_BENCH``. Timings on a shared 2-core machine are noisy: compare the ratios.
@@ -135,11 +138,28 @@ def subprocess_json(script: str, arg: str, timeout: float) -> dict[str, Any] | N
     return result
 
 
+def bounds_report(seconds: list[float]) -> dict[str, Any]:
+    """Guaranteed intervals (safety.fta.bounds) after each time budget, nus9601 and Baobab1."""
+    from safety.fta import approximate, certified_bounds, read_mef
+
+    out: dict[str, Any] = {}
+    for name in ("nus9601", "baobab1"):
+        model = read_mef([BENCH / "input" / "Aralia" / f"{name}.xml"])
+        sets = [ev for ev, _ in approximate(model, limit_order=4, top_cut_sets=0).cut_sets]
+        rows = []
+        for s in seconds:
+            b = certified_bounds(model, time_limit=s, cut_sets=sets)
+            rows.append({"seconds": s, **b.to_json()})
+        out[name] = rows
+    return out
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--aralia", action="store_true")
     ap.add_argument("--aralia-timeout", type=float, default=120.0, help="cap per tree [s]")
+    ap.add_argument("--bounds", metavar="S[,S...]", help="guaranteed bounds after S seconds")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     if not (BENCH / "expected.json").is_file():
@@ -189,9 +209,18 @@ def main() -> int:
             "slowest": slowest,
             "slowest_s": done[slowest]["seconds"] if slowest else None,
         }
+    if args.bounds:
+        report["bounds"] = bounds_report([float(x) for x in args.bounds.split(",")])
     if args.json:
         print(json.dumps(report, indent=2))
         return 0
+    for name, rows in report.get("bounds", {}).items():
+        for r in rows:
+            print(
+                f"bounds {name:<8} {r['seconds']:>6g} s  [{r['lower']:.6g}, {r['upper']:.6g}]"
+                f"  width {r['relative_width']:.3g}  nodes {r['statistics']['nodes']}"
+                f"  lower from {r['lower_source']}"
+            )
     for name, e in report["trees"].items():
         line = f"{name:<10} ours {e['ours_median_s']:.3f} s  P={e['probability']:.6g}"
         line += f"  MCS={e['mcs_count']}"

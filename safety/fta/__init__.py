@@ -10,6 +10,7 @@ Open-PSA MEF import/export.
 
 from safety.fta.analysis import Importance, Prepared, Result, analyze, prepare
 from safety.fta.approximate import Approximation, approximate
+from safety.fta.bounds import Bounds, certified_bounds
 from safety.fta.ccf import expand_ccf
 from safety.fta.errors import AnalysisError, BudgetExceededError, FtaError, MefError, ModelError
 from safety.fta.mef_read import read_mef
@@ -23,6 +24,7 @@ __all__ = [
     "AnalysisError",
     "Approximation",
     "BasicEvent",
+    "Bounds",
     "BudgetExceededError",
     "CcfGroup",
     "FaultTreeModel",
@@ -37,6 +39,7 @@ __all__ = [
     "Uncertainty",
     "analyze",
     "approximate",
+    "certified_bounds",
     "expand_ccf",
     "from_record",
     "monte_carlo",

@@ -10,7 +10,10 @@ for its last attempt). When it is exhausted the command prints one error line na
 file and the top event and exits with 3; with ``--approximate`` it prints that line as a
 warning and reports the rare-event and MCUB approximations from cut sets truncated by
 ``--approx-order`` and ``--cutoff`` instead (exit 0; in JSON ``"probability": null``,
-``"approximate": true`` and the reason under ``"exact_error"``).
+``"approximate": true`` and the reason under ``"exact_error"``). For a coherent tree it adds
+``"probability_bounds"``: an interval guaranteed to hold the exact probability, from the
+branch-and-bound of :mod:`safety.fta.bounds` run for ``--bounds-time`` seconds (default 30,
+0 = skip); for a non-coherent tree ``null``, with the reason under ``"bounds_error"``.
 """
 
 from __future__ import annotations
@@ -24,7 +27,8 @@ from typing import Any
 from safety.fta.analysis import analyze, prepare
 from safety.fta.approximate import DEFAULT_APPROX_ORDER, approximate
 from safety.fta.bdd import DEFAULT_TIME_LIMIT
-from safety.fta.errors import BudgetExceededError, FtaError
+from safety.fta.bounds import DEFAULT_BOUNDS_TIME, certified_bounds
+from safety.fta.errors import AnalysisError, BudgetExceededError, FtaError
 from safety.fta.mef_read import read_mef
 from safety.fta.mef_write import write_mef
 from safety.fta.model import FaultTreeModel
@@ -72,6 +76,14 @@ def register(subparsers: Any) -> None:
         metavar="N",
         help=f"cut-set order of the approximation (default {DEFAULT_APPROX_ORDER})",
     )
+    p.add_argument(
+        "--bounds-time",
+        type=float,
+        default=DEFAULT_BOUNDS_TIME,
+        metavar="S",
+        help="with --approximate: seconds for guaranteed bounds of a coherent tree "
+        f"(default {DEFAULT_BOUNDS_TIME:g}; 0=skip)",
+    )
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run_analyze)
 
@@ -97,8 +109,8 @@ def run_analyze(args: argparse.Namespace) -> int:
         model = load_model(args.files, args.top)
         if args.mission_time is not None:
             model = dataclasses.replace(model, mission_time=args.mission_time)
-        if args.time_limit < 0 or args.node_limit < 0:
-            raise FtaError("--time-limit and --node-limit must be >= 0")
+        if args.time_limit < 0 or args.node_limit < 0 or args.bounds_time < 0:
+            raise FtaError("--time-limit, --node-limit and --bounds-time must be >= 0")
         try:
             prep = prepare(model, time_limit=args.time_limit, node_limit=args.node_limit)
         except BudgetExceededError as exc:
@@ -113,6 +125,8 @@ def run_analyze(args: argparse.Namespace) -> int:
             approx["files"] = list(args.files)
             approx["mission_time_h"] = model.mission_time
             approx["exact_error"] = str(exc)
+            if args.bounds_time > 0:
+                approx.update(_bounds(model, args.bounds_time, approx["cut_sets"]))
             print(json.dumps(approx, indent=2) if args.json else _text_approx(approx))
             return 0
         result = analyze(
@@ -145,6 +159,17 @@ def run_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bounds(
+    model: FaultTreeModel, seconds: float, cut_sets: list[dict[str, Any]]
+) -> dict[str, Any]:
+    """``probability_bounds`` (or ``None`` and ``bounds_error``) for the approximate output."""
+    try:
+        b = certified_bounds(model, time_limit=seconds, cut_sets=[cs["events"] for cs in cut_sets])
+    except AnalysisError as exc:
+        return {"probability_bounds": None, "bounds_error": str(exc)}
+    return {"probability_bounds": b.to_json()}
+
+
 def _fmt(x: float | None) -> str:
     return "n/a" if x is None else f"{x:.6g}"
 
@@ -159,8 +184,17 @@ def _text_approx(out: dict[str, Any]) -> str:
         f"P rare-event (≤1)   {_fmt(out['probability_rare_event'])}",
         f"P MCUB              {_fmt(out['probability_mcub'])}",
         f"cut sets kept       {out['mcs_count']}  by order {out['mcs_by_order']}",
-        "most probable cut sets:",
     ]
+    bounds = out.get("probability_bounds")
+    if bounds:
+        lines.append(
+            f"P GUARANTEED within [{_fmt(bounds['lower'])}, {_fmt(bounds['upper'])}]"
+            f"  (branch-and-bound, {bounds['statistics']['nodes']} nodes,"
+            f" {bounds['statistics']['time_s']:g} s; lower bound from {bounds['lower_source']})"
+        )
+    elif "bounds_error" in out:
+        lines.append(f"P bounds            n/a: {out['bounds_error']}")
+    lines.append("most probable cut sets:")
     for cs in out["cut_sets"]:
         lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
     return "\n".join(lines)

@@ -26,13 +26,25 @@ def _loaded_after(code: str, names: tuple[str, ...]) -> dict[str, bool]:
     return loaded
 
 
+#: The one safety module allowed numba: the compiled search of the guaranteed FTA bounds,
+#: imported by ``safety.fta.bounds`` only when bounds are computed (import-linter ignores it too).
+SAFETY_KERNELS = ("safety.fta.bounds_kernel",)
+
+
 def test_safety_and_all_its_modules_load_no_physics_nor_runtime_package() -> None:
     code = (
         "import pkgutil, importlib, safety\n"
         "for m in pkgutil.walk_packages(safety.__path__, 'safety.'):\n"
-        "    importlib.import_module(m.name)\n"
+        f"    if m.name not in {SAFETY_KERNELS!r}:\n"
+        "        importlib.import_module(m.name)\n"
     )
     loaded = _loaded_after(code, PHYSICS_AND_RUNTIME)
+    assert not any(loaded.values()), loaded
+
+
+def test_the_bounds_kernel_loads_numba_and_no_physics() -> None:
+    loaded = _loaded_after(f"import {SAFETY_KERNELS[0]}", PHYSICS_AND_RUNTIME)
+    assert loaded.pop("numba"), "the kernel module should be the one that brings numba"
     assert not any(loaded.values()), loaded
 
 
