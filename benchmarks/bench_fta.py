@@ -12,6 +12,8 @@
   0: no cut sets), one fresh subprocess each with a ``--aralia-timeout`` cap (default 120 s):
   per-tree time [s] (parse + preprocessing + BDD + probability), BDD nodes, modules, the
   attempt (variable order) that succeeded, and the totals;
+* ``--wmc``: nus9601's exact probability by weighted model counting (``safety.fta.wmc``,
+  Ganak) in a fresh subprocess, unbounded: wall time, peak resident memory, formula sizes;
 * ``--bounds S[,S...]``: the guaranteed interval of nus9601 (no exact BDD) after each search
   time S [s], with the cut-set Bonferroni lower bound of its 12 cut sets of order ≤ 4, and the
   same interval on Baobab1 (exact value known) as a check.
@@ -108,6 +110,17 @@ print(json.dumps({'seconds': dt, 'import_s': t - t0, 'probability': r.probabilit
   'peak_rss_mib': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """
 
+WMC_SCRIPT = """
+import json, resource, sys, time
+from safety.fta import read_mef
+from safety.fta.wmc import wmc_probability
+t = time.perf_counter()
+r = wmc_probability(read_mef([sys.argv[1]]), time_limit=0)
+print(json.dumps({'seconds': time.perf_counter() - t, 'probability': r.probability,
+  'statistics': r.statistics,
+  'peak_rss_mib': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+"""
+
 ARALIA_SCRIPT = """
 import json, sys, time
 import dd.cudd
@@ -160,6 +173,7 @@ def main() -> int:
     ap.add_argument("--aralia", action="store_true")
     ap.add_argument("--aralia-timeout", type=float, default=120.0, help="cap per tree [s]")
     ap.add_argument("--bounds", metavar="S[,S...]", help="guaranteed bounds after S seconds")
+    ap.add_argument("--wmc", action="store_true", help="nus9601 by model counting (~30 min)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     if not (BENCH / "expected.json").is_file():
@@ -211,9 +225,20 @@ def main() -> int:
         }
     if args.bounds:
         report["bounds"] = bounds_report([float(x) for x in args.bounds.split(",")])
+    if args.wmc:
+        nus = str(BENCH / "input" / "Aralia" / "nus9601.xml")
+        report["nus9601_wmc"] = subprocess_json(WMC_SCRIPT, nus, 4 * 3600)
     if args.json:
         print(json.dumps(report, indent=2))
         return 0
+    if args.wmc:
+        w = report["nus9601_wmc"]
+        print(
+            "nus9601 WMC  did not finish"
+            if w is None
+            else f"nus9601 WMC  P={w['probability']:.10g}  {w['seconds']:.0f} s"
+            f"  peak RSS {w['peak_rss_mib']:.0f} MiB  {w['statistics']}"
+        )
     for name, rows in report.get("bounds", {}).items():
         for r in rows:
             print(

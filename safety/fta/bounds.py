@@ -41,16 +41,15 @@ import numpy as np
 
 from safety.fta.approximate import _probabilities
 from safety.fta.ccf import expand_ccf
-from safety.fta.errors import AnalysisError, BudgetExceededError
-from safety.fta.formula import Graph, build_graph, coalesce, find_modules
+from safety.fta.errors import AnalysisError
+from safety.fta.formula import Graph, build_graph, coalesce
+from safety.fta.leaves import LeafReducer
 from safety.fta.model import FaultTreeModel
 
 #: Default wall time of the search [s].
 DEFAULT_BOUNDS_TIME = 30.0
 #: A k-of-n gate with more k-subsets than this uses the threshold recursion instead.
 MAX_SUBSETS = 256
-#: Wall time allowed to each sub-module's own BDD [s]; a module over it stays inline.
-MODULE_TIME = 5.0
 #: Most cut sets the Bonferroni lower bound pairs up (the most probable ones).
 MAX_BONFERRONI_SETS = 2000
 
@@ -121,25 +120,17 @@ class Circuit:
         return int(self.p.shape[0])
 
 
-class _CircuitBuilder:
+class _CircuitBuilder(LeafReducer):
     def __init__(self, graph: Graph, p_var: Sequence[float]) -> None:
-        self.g = graph
-        self.p_var = p_var
-        self.modules, _ = find_modules(graph)
-        self.uses = Counter(abs(a) for args in graph.gate_args for a in args)
+        super().__init__(graph, p_var)
         self.leaf_p: list[float] = []
-        self.leaf_of: dict[tuple[str, int], int] = {}
         self.gates: list[tuple[int, tuple[int, ...]]] = []
         self.hashcons: dict[tuple[int, tuple[int, ...]], int] = {}
-        self.memo: dict[int, int] = {}
-        self.inlined_modules = 0
 
-    # nodes are ("leaf", i) encoded as i, gates as -(gate index + 1)
-    def leaf(self, key: tuple[str, int], prob: float) -> int:
-        if key not in self.leaf_of:
-            self.leaf_of[key] = len(self.leaf_p)
-            self.leaf_p.append(prob)
-        return self.leaf_of[key]
+    # leaves are 0, 1, …; gates are −(gate index + 1) until build_circuit renumbers them
+    def new_leaf(self, prob: float) -> int:
+        self.leaf_p.append(prob)
+        return len(self.leaf_p) - 1
 
     def gate(self, op: int, kids: list[int]) -> int:
         args = tuple(sorted(set(kids)))
@@ -151,47 +142,18 @@ class _CircuitBuilder:
             self.hashcons[key] = -len(self.gates)
         return self.hashcons[key]
 
-    def module_probability(self, ref: int) -> float | None:
-        from safety.fta.bdd import compile_bdd
-        from safety.fta.probability import module_probabilities
-
-        g = self.g
-        sub = Graph(g.var_names, g.gate_op, g.gate_args, g.gate_k, ref)
-        try:
-            comp = compile_bdd(sub, time_limit=MODULE_TIME)
-        except BudgetExceededError:
-            self.inlined_modules += 1
-            return None
-        return float(module_probabilities(comp, np.asarray(self.p_var, dtype=float))[0])
-
     def node(self, ref: int, top: int) -> int:
+        out = self.known(ref, top)
+        if out is not None:
+            return out
         g = self.g
-        nv = g.nv
-        if ref <= nv:
-            return self.leaf(("event", ref), self.p_var[ref - 1])
-        if ref in self.memo:
-            return self.memo[ref]
-        if ref in self.modules and ref != top:
-            pm = self.module_probability(ref)
-            if pm is not None:
-                out = self.leaf(("module", ref), pm)
-                self.memo[ref] = out
-                return out
         i = g.gate_index(ref)
         op = g.gate_op[i]
-        args = [abs(a) for a in g.gate_args[i]]
-        if op in ("and", "or"):
-            single = [a for a in args if a <= nv and self.uses[a] == 1]
-            kids = [self.node(a, top) for a in args if not (a <= nv and self.uses[a] == 1)]
-            if len(single) == 1:
-                kids.append(self.node(single[0], top))
-            elif single:
-                ps = [self.p_var[a - 1] for a in single]
-                q = math.prod(ps) if op == "and" else 1.0 - math.prod(1.0 - x for x in ps)
-                kids.append(self.leaf(("group", ref), q))
+        if op in ("and", "or"):  # (coherence was checked: every input is positive)
+            kids = self.reduced_inputs(ref, lambda a: self.node(a, top))
             out = self.gate(0 if op == "and" else 1, kids)
-        else:  # atleast (coherence was checked)
-            kids = [self.node(a, top) for a in args]
+        else:  # atleast
+            kids = [self.node(a, top) for a in g.gate_args[i]]
             out = self.at_least(kids, g.gate_k[i][0])
         self.memo[ref] = out
         return out

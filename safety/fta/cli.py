@@ -14,6 +14,11 @@ warning and reports the rare-event and MCUB approximations from cut sets truncat
 ``"probability_bounds"``: an interval guaranteed to hold the exact probability, from the
 branch-and-bound of :mod:`safety.fta.bounds` run for ``--bounds-time`` seconds (default 30,
 0 = skip); for a non-coherent tree ``null``, with the reason under ``"bounds_error"``.
+
+``--wmc`` computes the exact probability by weighted model counting (Ganak, :mod:`safety.fta.wmc`)
+instead of the BDD, for trees no BDD reaches, within ``--time-limit`` (0 = unbounded); beside
+it the cut sets truncated by ``--approx-order``/``--cutoff`` and their rare-event and MCUB sums,
+and no importance measures (``"exact_method": "wmc"``).
 """
 
 from __future__ import annotations
@@ -34,6 +39,7 @@ from safety.fta.mef_write import write_mef
 from safety.fta.model import FaultTreeModel
 from safety.fta.records import read_record_file
 from safety.fta.uncertainty import monte_carlo, probability_curve, sil
+from safety.fta.wmc import wmc_probability
 
 
 def register(subparsers: Any) -> None:
@@ -84,6 +90,12 @@ def register(subparsers: Any) -> None:
         help="with --approximate: seconds for guaranteed bounds of a coherent tree "
         f"(default {DEFAULT_BOUNDS_TIME:g}; 0=skip)",
     )
+    p.add_argument(
+        "--wmc",
+        action="store_true",
+        help="exact probability by weighted model counting (Ganak) instead of the BDD: "
+        "probability only, with the cut sets of --approx-order",
+    )
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run_analyze)
 
@@ -111,6 +123,8 @@ def run_analyze(args: argparse.Namespace) -> int:
             model = dataclasses.replace(model, mission_time=args.mission_time)
         if args.time_limit < 0 or args.node_limit < 0 or args.bounds_time < 0:
             raise FtaError("--time-limit, --node-limit and --bounds-time must be >= 0")
+        if args.wmc:
+            return _run_wmc(args, model)
         try:
             prep = prepare(model, time_limit=args.time_limit, node_limit=args.node_limit)
         except BudgetExceededError as exc:
@@ -157,6 +171,51 @@ def run_analyze(args: argparse.Namespace) -> int:
     else:
         print(_text(out))
     return 0
+
+
+def _run_wmc(args: argparse.Namespace, model: FaultTreeModel) -> int:
+    """``--wmc``: the exact probability by model counting, truncated cut sets beside it."""
+    where = ", ".join(args.files)
+    try:
+        exact = wmc_probability(model, time_limit=args.time_limit)
+    except BudgetExceededError as exc:
+        print(f"forceguard fta: error: {where}: {exc}", file=sys.stderr)
+        return 3
+    out = approximate(
+        model, limit_order=args.approx_order, cutoff=args.cutoff, top_cut_sets=args.cut_sets
+    ).to_json()
+    out["probability"] = exact.probability
+    out["approximate"] = False
+    out["exact_method"] = "wmc"
+    out["truncation"]["note"] = (
+        "probability: EXACT, by weighted model counting (Ganak, 128-bit MPFR) over the whole "
+        "tree; cut sets, rare-event and MCUB: truncated as stated (no BDD: no exact cut sets "
+        "and no importance measures)"
+    )
+    out["importance"] = {}
+    out["statistics"] = {"wmc": exact.statistics, "cut_sets": out["statistics"]}
+    out["files"] = list(args.files)
+    out["mission_time_h"] = model.mission_time
+    print(json.dumps(out, indent=2) if args.json else _text_wmc(out))
+    return 0
+
+
+def _text_wmc(out: dict[str, Any]) -> str:
+    tr = out["truncation"]
+    st = out["statistics"]["wmc"]
+    lines = [
+        f"top event           {out['top_event']}",
+        f"P exact (WMC)       {_fmt(out['probability'])}  (Ganak: {st.get('leaves', 0)} leaves,"
+        f" {st.get('cnf_vars', 0)} CNF variables, {st['count_time_s']:g} s)",
+        f"cut sets of order <= {tr['limit_order']}, P >= {tr['cutoff']:g} (truncated):",
+        f"P rare-event (≤1)   {_fmt(out['probability_rare_event'])}",
+        f"P MCUB              {_fmt(out['probability_mcub'])}",
+        f"cut sets kept       {out['mcs_count']}  by order {out['mcs_by_order']}",
+        "most probable cut sets:",
+    ]
+    for cs in out["cut_sets"]:
+        lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
+    return "\n".join(lines)
 
 
 def _bounds(

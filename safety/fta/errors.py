@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from safety.errors import SafetyError
 
 
@@ -62,13 +64,20 @@ class BudgetExceededError(AnalysisError):
     """
 
     def __init__(
-        self, top: str, time_limit: float, node_limit: int, nodes: int, elapsed: float
+        self,
+        top: str,
+        time_limit: float,
+        node_limit: int,
+        nodes: int,
+        elapsed: float,
+        method: str = "bdd",
     ) -> None:
         self.top = top
         self.time_limit = time_limit
         self.node_limit = node_limit
         self.nodes = nodes
         self.elapsed = elapsed
+        self.method = method
         limits = []
         if time_limit:
             limits.append(f"{time_limit:g} s")
@@ -78,9 +87,21 @@ class BudgetExceededError(AnalysisError):
         super().__init__(
             f"{what}exact probability not reached within {' / '.join(limits) or 'the budget'}"
             f" ({elapsed:.1f} s spent); "
-            + (f"the BDD reached {nodes} nodes" if nodes >= 0 else "the BDD build was stopped")
-            + "; try --time-limit 0"
-            " or an approximation (--approximate)"
+            + (
+                "the model count was stopped; try --time-limit 0"
+                if method == "wmc"
+                else (
+                    f"the BDD reached {nodes} nodes" if nodes >= 0 else "the BDD build was stopped"
+                )
+                + "; try --time-limit 0, weighted model counting (--wmc)"
+            )
+            + " or an approximation (--approximate)"
+        )
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (
+            type(self),
+            (self.top, self.time_limit, self.node_limit, self.nodes, self.elapsed, self.method),
         )
 
 

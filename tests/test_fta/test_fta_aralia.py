@@ -23,9 +23,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from safety.fta import analyze, prepare, read_mef
+from safety.fta import analyze, approximate, certified_bounds, prepare, read_mef
 from safety.fta.expressions import EvalContext
 from safety.fta.model import FaultTreeModel
+from safety.fta.wmc import wmc_probability
 
 fta_bench = sys.modules["fta_bench"]  # the shared helper, loaded by conftest.py
 
@@ -46,13 +47,21 @@ ARALIA_SLOW = {"cea9601", "edf9203", "edf9204", "edfpa14b"}
 #: (das9701: 42 s on an idle core, depth-first order under the 4 M-node budget, 737 557
 #: BDD nodes; > 300 s when the machine was loaded), marked ``slow``.
 ARALIA_LONG = {"das9701"}
-#: Trees whose exact probability is still out of reach (SCRAM's BDD neither finishes in
-#: 120 s). nus9601: a 1423-input top module of depth 52 whose large sub-DAGs overlap almost
-#: entirely. None of these finished here within 300 s (the SDD: 7 min): the BDD attempts
-#: (static orders, a FORCE order, sifting, single-use inputs grouped into modules), Shannon
-#: decomposition on shared events with re-modularisation and cached cofactors, Ganak (exact
-#: weighted model counting on the Tseitin CNF), an SDD with dynamic vtree minimisation.
-ARALIA_UNSOLVED = {"nus9601"}
+#: Trees whose exact probability no BDD reaches (SCRAM's BDD neither, in 120 s). nus9601: a
+#: 1423-input top module of depth 52 whose large sub-DAGs overlap almost entirely; none of the
+#: BDD attempts (static orders, FORCE, sifting, single-use inputs grouped), Shannon decomposition
+#: with re-modularisation, or an SDD finished within 300 s. Its exact probability comes from
+#: weighted model counting (safety.fta.wmc, Ganak): about 30 min on one core, so it runs only
+#: with FORCEGUARD_FTA_LONG=1 (test_aralia_tree_beyond_the_bdd_by_model_counting); the
+#: guaranteed bounds of safety.fta.bounds are checked around it.
+ARALIA_WMC = {"nus9601"}
+#: Seconds of the guaranteed-bounds search around a model-counted probability.
+WMC_BOUNDS_TIME = 30.0
+#: Search time of the guaranteed bounds per coherent tree [s], and their rounding slack: the
+#: bounds are sums of products in double precision (compensated), so only rounding may put the
+#: exact value outside (measured with 2 s each: all 39 coherent trees inside, 16 closed exactly).
+BOUNDS_TIME = 0.3
+BOUNDS_REL = 1e-12
 #: Trees where the BDD without modules is also cheap (≤ 1 s): compared with the modular one.
 NO_MODULES_CHEAP = {"baobab2", "chinese", "das9201", "das9202", "das9203", "das9204", "ftr10"}
 
@@ -72,9 +81,12 @@ def _params() -> list[object]:
         marks = []
         if name in ARALIA_SLOW or name in ARALIA_LONG:
             marks.append(pytest.mark.slow)
-        if name in ARALIA_UNSOLVED:
+        if name in ARALIA_WMC:
             marks.append(
-                pytest.mark.skip(reason="no exact BDD within 300 s here yet (see ARALIA_UNSOLVED)")
+                pytest.mark.skip(
+                    reason="no BDD within reach: exact by model counting in "
+                    "test_aralia_tree_beyond_the_bdd_by_model_counting (see ARALIA_WMC)"
+                )
             )
         out.append(pytest.param(name, marks=marks, id=name))
     return out
@@ -158,11 +170,31 @@ def test_aralia_tree_exact_probability(name: str) -> None:
                 best = low.cut_sets[0][1]
                 assert best is not None and p >= best * (1.0 - 1e-12), (name, p, best)
                 break
+        b = certified_bounds(model, time_limit=BOUNDS_TIME)
+        assert b.lower * (1.0 - BOUNDS_REL) <= p <= b.upper * (1.0 + BOUNDS_REL), (name, b, p)
     if name in NO_MODULES_CHEAP:
         flat = prepare(model, use_modules=False)
         assert len(flat.compiled.modules) == 1
         q = float(flat.top_probability(flat.event_probabilities()))  # type: ignore[arg-type]
         np.testing.assert_allclose(q, p, rtol=EXACT_REL, atol=EXACT_ABS)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(ARALIA_WMC))
+def test_aralia_tree_beyond_the_bdd_by_model_counting(name: str) -> None:
+    """The exact probability by weighted model counting, inside the guaranteed bounds (whose
+    lower bound is the Bonferroni bound of the cut sets of order ≤ 4) and the Monte Carlo."""
+    if not os.environ.get("FORCEGUARD_FTA_LONG"):
+        pytest.skip("about 30 min on one core: set FORCEGUARD_FTA_LONG=1 to run it")
+    model = read_mef([fta_bench.bench_dir() / "input" / "Aralia" / f"{name}.xml"])
+    p = wmc_probability(model).probability
+    assert 0.0 < p < 1.0
+    sets = [ev for ev, _ in approximate(model, limit_order=4, top_cut_sets=0).cut_sets]
+    b = certified_bounds(model, time_limit=WMC_BOUNDS_TIME, cut_sets=sets)
+    assert b.lower * (1.0 - BOUNDS_REL) <= p <= b.upper * (1.0 + BOUNDS_REL), (name, b, p)
+    mc = monte_carlo_top(model, MC_SAMPLES, MC_SEED)
+    tol = MC_SIGMAS * math.sqrt(p * (1.0 - p) / MC_SAMPLES) + 1.0 / MC_SAMPLES
+    assert abs(mc - p) <= tol, (name, p, mc, tol)
 
 
 @pytest.mark.parametrize("name", ["das9201", "das9601", "isp9603"])
