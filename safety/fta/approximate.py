@@ -164,13 +164,27 @@ class _Families:
         return r
 
 
+def event_graph(model: FaultTreeModel) -> tuple[FaultTreeModel, Graph, list[float]]:
+    """The CCF-expanded model, its preprocessed graph, and each graph variable's probability.
+
+    The common start of the methods that need point probabilities without a BDD (the
+    approximation, :mod:`safety.fta.bounds`, :mod:`safety.fta.wmc`).
+
+    Raises:
+        ModelError: A basic event has no probability, or one outside [0, 1].
+    """
+    expanded = expand_ccf(model)
+    graph = coalesce(build_graph(expanded))
+    return expanded, graph, _probabilities(expanded, graph.var_names)
+
+
 def _probabilities(expanded: FaultTreeModel, names: list[str]) -> list[float]:
     ctx = EvalContext(expanded.parameters, expanded.mission_time)
     out = []
     for name in names:
         expr = expanded.basic_events[name].expression
         if expr is None:
-            raise ModelError(name, "no probability: the approximation needs every event's")
+            raise ModelError(name, "no probability: this computation needs every event's")
         v = float(expr.evaluate(ctx))
         if not (math.isfinite(v) and 0.0 <= v <= 1.0):
             raise ModelError(name, f"probability outside [0, 1] ({v:g})")
@@ -202,9 +216,7 @@ def approximate(
     if not 0.0 <= cutoff <= 1.0:
         raise AnalysisError(f"cutoff must be within [0, 1] (got {cutoff})")
     t0 = time.perf_counter()
-    expanded = expand_ccf(model)
-    graph = coalesce(build_graph(expanded))
-    p = _probabilities(expanded, graph.var_names)
+    _, graph, p = event_graph(model)
     fams = _Families(graph, limit_order)
     if isinstance(graph.top, bool):
         root = BASE if graph.top else EMPTY

@@ -39,10 +39,9 @@ from typing import Any
 
 import numpy as np
 
-from safety.fta.approximate import _probabilities
-from safety.fta.ccf import expand_ccf
+from safety.fta.approximate import event_graph
 from safety.fta.errors import AnalysisError
-from safety.fta.formula import Graph, build_graph, coalesce
+from safety.fta.formula import Graph
 from safety.fta.leaves import LeafReducer
 from safety.fta.model import FaultTreeModel
 
@@ -105,6 +104,7 @@ class Circuit:
         top: The top node (a leaf or a gate).
         rank: Per leaf, the number of gates in which two children share it (the branching
             preference).
+        inlined_modules: Modules kept inline (their own BDD was out of reach).
     """
 
     p: np.ndarray
@@ -113,6 +113,7 @@ class Circuit:
     idx: np.ndarray
     top: int
     rank: np.ndarray
+    inlined_modules: int = 0
 
     @property
     def nv(self) -> int:
@@ -123,14 +124,12 @@ class Circuit:
 class _CircuitBuilder(LeafReducer):
     def __init__(self, graph: Graph, p_var: Sequence[float]) -> None:
         super().__init__(graph, p_var)
-        self.leaf_p: list[float] = []
         self.gates: list[tuple[int, tuple[int, ...]]] = []
         self.hashcons: dict[tuple[int, tuple[int, ...]], int] = {}
 
     # leaves are 0, 1, …; gates are −(gate index + 1) until build_circuit renumbers them
-    def new_leaf(self, prob: float) -> int:
-        self.leaf_p.append(prob)
-        return len(self.leaf_p) - 1
+    def new_leaf(self) -> int:
+        return len(self.probability_of)
 
     def gate(self, op: int, kids: list[int]) -> int:
         args = tuple(sorted(set(kids)))
@@ -208,7 +207,7 @@ def build_circuit(graph: Graph, p_var: Sequence[float], top_event: str) -> Circu
         raise AnalysisError(f"top event {top_event!r}: the top is negated (not coherent)")
     b = _CircuitBuilder(graph, p_var)
     top = b.node(graph.top, graph.top)
-    nv = len(b.leaf_p)
+    nv = len(b.probability_of)
 
     def enc(x: int) -> int:
         return x if x >= 0 else nv + (-x - 1)
@@ -229,16 +228,15 @@ def build_circuit(graph: Graph, p_var: Sequence[float], top_event: str) -> Circu
             if n > 1:
                 rank[v] += 1
         ptr[gi + 1] = len(flat)
-    circuit = Circuit(
-        np.asarray(b.leaf_p, dtype=float),
+    return Circuit(
+        np.array([b.probability_of[i] for i in range(nv)], dtype=float),
         ops,
         ptr,
         np.asarray(flat, dtype=np.int64),
         enc(top),
         rank,
+        b.inlined_modules,
     )
-    circuit.inlined_modules = b.inlined_modules  # type: ignore[attr-defined]
-    return circuit
 
 
 def bonferroni_lower(cut_sets: Sequence[Sequence[str]], p_event: dict[str, float]) -> float:
@@ -278,7 +276,8 @@ def certified_bounds(
         cut_sets: Known minimal cut sets (event ids) for the Bonferroni lower bound.
 
     Raises:
-        AnalysisError: Not coherent, constant top, or bad arguments.
+        AnalysisError: Not coherent, constant top, a cut set naming an event the tree does
+            not use, or bad arguments.
         ModelError: A basic event has no probability, or one outside [0, 1].
     """
     if not time_limit > 0:
@@ -288,16 +287,12 @@ def certified_bounds(
     if delta is not None and not delta >= 0:
         raise AnalysisError(f"delta must be >= 0 (got {delta})")
     t0 = time.perf_counter()
-    expanded = expand_ccf(model)
-    graph = coalesce(build_graph(expanded))
-    if isinstance(graph.top, bool):
-        raise AnalysisError(f"top event {model.top!r} is constant: nothing to bound")
-    p_var = _probabilities(expanded, graph.var_names)
+    _, graph, p_var = event_graph(model)
     circuit = build_circuit(graph, p_var, model.top)
     stats: dict[str, Any] = {
         "leaves": circuit.nv,
         "gates": int(circuit.op.shape[0]),
-        "inlined_modules": getattr(circuit, "inlined_modules", 0),
+        "inlined_modules": circuit.inlined_modules,
         "build_time_s": round(time.perf_counter() - t0, 3),
     }
     lower, upper, complete, rounds, nodes = _search(circuit, t0 + time_limit, node_limit, delta)
@@ -305,8 +300,14 @@ def certified_bounds(
     source = "search"
     if cut_sets:
         p_event = dict(zip(graph.var_names, p_var, strict=True))
-        known = [c for c in cut_sets if all(e in p_event for e in c)]
-        bonf = bonferroni_lower(known, p_event)
+        for c in cut_sets:
+            unknown = [e for e in c if e not in p_event]
+            if unknown:
+                raise AnalysisError(
+                    f"top event {model.top!r}: cut set {list(c)} names events the tree does "
+                    f"not use: {unknown}"
+                )
+        bonf = bonferroni_lower(cut_sets, p_event)
         if bonf > lower:
             lower, source = min(bonf, upper), "cut sets"
     return Bounds(model.top, lower, upper, complete, source, stats)

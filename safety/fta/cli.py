@@ -208,13 +208,9 @@ def _text_wmc(out: dict[str, Any]) -> str:
         f"P exact (WMC)       {_fmt(out['probability'])}  (Ganak: {st.get('leaves', 0)} leaves,"
         f" {st.get('cnf_vars', 0)} CNF variables, {st['count_time_s']:g} s)",
         f"cut sets of order <= {tr['limit_order']}, P >= {tr['cutoff']:g} (truncated):",
-        f"P rare-event (≤1)   {_fmt(out['probability_rare_event'])}",
-        f"P MCUB              {_fmt(out['probability_mcub'])}",
-        f"cut sets kept       {out['mcs_count']}  by order {out['mcs_by_order']}",
-        "most probable cut sets:",
+        *_truncated_sums(out),
+        *_listed_cut_sets(out),
     ]
-    for cs in out["cut_sets"]:
-        lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
     return "\n".join(lines)
 
 
@@ -229,6 +225,21 @@ def _bounds(
     return {"probability_bounds": b.to_json()}
 
 
+def _truncated_sums(out: dict[str, Any]) -> list[str]:
+    return [
+        f"P rare-event (≤1)   {_fmt(out['probability_rare_event'])}",
+        f"P MCUB              {_fmt(out['probability_mcub'])}",
+        f"cut sets kept       {out['mcs_count']}  by order {out['mcs_by_order']}",
+    ]
+
+
+def _listed_cut_sets(out: dict[str, Any]) -> list[str]:
+    lines = ["most probable cut sets:"]
+    for cs in out["cut_sets"]:
+        lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
+    return lines
+
+
 def _fmt(x: float | None) -> str:
     return "n/a" if x is None else f"{x:.6g}"
 
@@ -240,9 +251,7 @@ def _text_approx(out: dict[str, Any]) -> str:
         "P exact (BDD)       n/a (budget exhausted)",
         f"APPROXIMATE from cut sets of order <= {tr['limit_order']}, P >= {tr['cutoff']:g}"
         f" ({tr['dropped_by_cutoff']} dropped by cutoff; negative literals dropped):",
-        f"P rare-event (≤1)   {_fmt(out['probability_rare_event'])}",
-        f"P MCUB              {_fmt(out['probability_mcub'])}",
-        f"cut sets kept       {out['mcs_count']}  by order {out['mcs_by_order']}",
+        *_truncated_sums(out),
     ]
     bounds = out.get("probability_bounds")
     if bounds:
@@ -253,9 +262,7 @@ def _text_approx(out: dict[str, Any]) -> str:
         )
     elif "bounds_error" in out:
         lines.append(f"P bounds            n/a: {out['bounds_error']}")
-    lines.append("most probable cut sets:")
-    for cs in out["cut_sets"]:
-        lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
+    lines.extend(_listed_cut_sets(out))
     return "\n".join(lines)
 
 
@@ -269,10 +276,8 @@ def _text(out: dict[str, Any]) -> str:
         f", cutoff {out['truncation']['cutoff']:g}"
         f", dropped {out['truncation']['dropped_by_cutoff']})",
         f"  by order          {out['mcs_by_order']}",
-        "most probable cut sets:",
+        *_listed_cut_sets(out),
     ]
-    for cs in out["cut_sets"]:
-        lines.append(f"  {_fmt(cs['probability']):>12}  {' · '.join(cs['events']) or '(always)'}")
     if out["importance"]:
         lines.append(
             f"{'event':<24}{'occ':>5}{'MIF':>12}{'CIF':>12}{'DIF':>12}{'RAW':>12}{'RRW':>12}"

@@ -31,7 +31,7 @@ MODULE_TIME = 5.0
 class LeafReducer:
     """The leaf registry of a graph (see the module docstring).
 
-    Subclasses give :meth:`new_leaf` (an id for a new leaf of probability ``prob``).
+    Subclasses give :meth:`new_leaf` (an id for the next leaf).
 
     Attributes:
         g: The graph.
@@ -53,14 +53,14 @@ class LeafReducer:
         self.inlined_modules = 0
         self.memo: dict[int, int] = {}
 
-    def new_leaf(self, prob: float) -> int:  # pragma: no cover - abstract
-        """A fresh id for a leaf of probability ``prob`` (given by each subclass)."""
+    def new_leaf(self) -> int:  # pragma: no cover - abstract
+        """A fresh id for the next leaf (given by each subclass)."""
         raise NotImplementedError
 
     def leaf(self, key: tuple[str, int], prob: float) -> int:
         """The leaf for ``key`` (``("event", v)``, ``("module", ref)``, ``("group", ref)``)."""
         if key not in self.leaf_of:
-            lid = self.new_leaf(prob)
+            lid = self.new_leaf()
             self.leaf_of[key] = lid
             self.probability_of[lid] = prob
         return self.leaf_of[key]

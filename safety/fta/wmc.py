@@ -36,13 +36,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
-from safety.fta.approximate import _probabilities
-from safety.fta.ccf import expand_ccf
+from safety.fta.approximate import event_graph
 from safety.fta.errors import AnalysisError, BudgetExceededError
-from safety.fta.formula import Graph, build_graph, coalesce
+from safety.fta.formula import Graph
 from safety.fta.isolate import ChildError, DeadlineError, can_fork, run_forked
 from safety.fta.leaves import LeafReducer
 from safety.fta.model import FaultTreeModel
@@ -78,8 +77,8 @@ class Cnf:
     """
 
     n_vars: int = 0
-    clauses: list[list[int]] | None = None
-    weights: dict[int, float] | None = None
+    clauses: list[list[int]] = field(default_factory=list)
+    weights: dict[int, float] = field(default_factory=dict)
     top_constant: bool | None = None
 
 
@@ -96,7 +95,7 @@ class _Encoder(LeafReducer):
         self.n_vars += 1
         return self.n_vars
 
-    def new_leaf(self, prob: float) -> int:
+    def new_leaf(self) -> int:
         return self.new_var()
 
     def true(self) -> int:
@@ -194,7 +193,6 @@ def count(cnf: Cnf) -> float:
         from pyganak import WeightedCounter
     except ImportError as exc:  # pragma: no cover - a dependency of the distribution
         raise AnalysisError(f"the model counter pyganak (Ganak) is not available: {exc}") from exc
-    assert cnf.clauses is not None and cnf.weights is not None
     c = WeightedCounter(verbose=0, seed=0, prec=PRECISION)
     c.new_vars(cnf.n_vars)
     c.add_clauses(cnf.clauses)
@@ -221,9 +219,7 @@ def wmc_probability(model: FaultTreeModel, *, time_limit: float = 0.0) -> WmcRes
     if time_limit < 0:
         raise AnalysisError(f"time_limit must be >= 0 (got {time_limit})")
     t0 = time.perf_counter()
-    expanded = expand_ccf(model)
-    graph = coalesce(build_graph(expanded))
-    p_var = _probabilities(expanded, graph.var_names) if graph.nv else []
+    _, graph, p_var = event_graph(model)
     cnf, sizes = encode(graph, p_var)
     t1 = time.perf_counter()
     if time_limit and can_fork() and cnf.top_constant is None:
