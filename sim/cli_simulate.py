@@ -1,13 +1,13 @@
 """``forceguard simulate``: run the paper's circle task with one scheme (or all six).
 
-For each scheme it writes, under ``OUT/<scheme>/``: ``circle.png`` (the path on the Y–Z plane
-with the contact force along it, Figs 8–10), ``force.png`` (force vs time, Figs 11–13),
-``trace.npz`` and ``metrics.json``; it prints the metrics (``--json``: as one JSON document,
-a list when ``--scheme all``). ``--fault SPEC`` (repeatable) injects faults from
-:mod:`sim.faults`; ``--guard`` wraps the controller in :func:`monitors.guard` with
-:func:`sim.guarding.guard_monitors` (the default monitors, configured for the arm), and the
-metrics then carry ``events`` and ``safe_state``. ``--robot NAME`` runs a built-in arm, its
-plant and task placed by :func:`sim.workspace.setup`.
+With ``--out OUT`` it writes, for each scheme, under ``OUT/<scheme>/``: ``circle.png`` (the
+path on the Y–Z plane with the contact force along it, Figs 8–10), ``force.png`` (force vs time,
+Figs 11–13), ``trace.npz`` and ``metrics.json``; without ``--out`` it writes no file. It prints
+the metrics (``--json``: as one JSON document, a list when ``--scheme all``). ``--fault SPEC``
+(repeatable) injects faults from :mod:`sim.faults`; ``--guard`` wraps the controller in
+:func:`monitors.guard` with :func:`sim.guarding.guard_monitors` (the default monitors,
+configured for the arm), and the metrics then carry ``events`` and ``safe_state``.
+``--robot NAME`` runs a built-in arm, its plant and task placed by :func:`sim.workspace.setup`.
 
 Importing this module is cheap (the plugin registry imports it): MuJoCo, Pinocchio and
 matplotlib are loaded by the handler.
@@ -252,7 +252,7 @@ def handle(args: argparse.Namespace) -> int:
     robot = arm(parse_robot(args.robot))
     check_settings(schemes, settings, robot)
     check_faults(args.fault, schemes, duration)
-    out = Path(args.out)
+    out = None if args.out is None else Path(args.out)
     results = []
     for scheme in schemes:
         m = run_scheme(
@@ -271,7 +271,7 @@ def handle(args: argparse.Namespace) -> int:
     if args.json:
         doc: Any = results if args.scheme == "all" else results[0]
         print(json.dumps(doc, indent=2, sort_keys=True))
-    else:
+    elif out is not None:
         print(f"figures, traces and metrics under {out}/")
     return 0
 
@@ -282,8 +282,9 @@ def register(subparsers: Any) -> None:
         "simulate",
         help="run the circle task with one of the six schemes; figures, trace, metrics",
         description=(
-            "Run the paper's circle task with one scheme (or all six); write OUT/<scheme>/"
-            "{circle.png, force.png, trace.npz, metrics.json} and print the metrics."
+            "Run the paper's circle task with one scheme (or all six) and print the metrics; "
+            "with --out OUT, also write OUT/<scheme>/"
+            "{circle.png, force.png, trace.npz, metrics.json}."
         ),
     )
     p.add_argument(
@@ -295,7 +296,12 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--duration", metavar="T", help="simulated time [s] (default: the task's, 5.5 s)"
     )
-    p.add_argument("--out", default="out", metavar="DIR", help="output folder (default: out)")
+    p.add_argument(
+        "--out",
+        default=None,
+        metavar="DIR",
+        help="write figures, trace and metrics under DIR/<scheme>/ (default: write no file)",
+    )
     p.add_argument("--json", action="store_true", help="print the metrics as JSON")
     p.add_argument(
         "--fault",

@@ -81,6 +81,25 @@ def test_simulate_writes_figures_trace_and_metrics(
     assert metrics["diverged"] is False and metrics["duration_s"] == pytest.approx(0.6)
 
 
+@pytest.mark.parametrize("json_flag", [["--json"], []], ids=["json", "summary"])
+def test_simulate_without_out_writes_no_file(
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+    json_flag: list[str],
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    argv = ["simulate", "--scheme", "modified-hybrid", "--duration", "0.3", *json_flag]
+    assert main(argv) == 0
+    printed = capsys.readouterr().out
+    assert sorted(p.name for p in tmp_path.rglob("*")) == []
+    if json_flag:
+        metrics = json.loads(printed)
+        assert "files" not in metrics and metrics["duration_s"] == pytest.approx(0.3)
+    else:
+        assert printed.startswith("modified-hybrid") and "under" not in printed
+
+
 def test_simulate_with_fault_and_guard_reports_events(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
