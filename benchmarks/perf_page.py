@@ -48,6 +48,11 @@ ABOUT = {
     "(median [µs] per step): the guard with its own model (the default, independent channel) "
     "and with `share_model=True` (`shared_model_*`, the controller's model terms) beside it; "
     "the split of the guard's step and each monitor's own fast test (`quick`).",
+    "bench_cli": "`forceguard simulate --json` as a whole process (separate processes, "
+    "interleaved): the real-time factor of the simulated seconds past a 1 s run's start-up, "
+    "with and without `--out` (figures and trace written), beside the closed loop alone timed "
+    "in its own process; `cli_over_loop` is their ratio in the same run (1: the command adds "
+    "nothing per simulated second).",
     "bench_fta": "Fault-tree analysis of the Open-PSA benchmark trees (exact probability, "
     "minimal cut sets, importance) [s], against the `faultree` package in the same run.",
 }

@@ -37,6 +37,7 @@ import mujoco
 import numpy as np
 from defusedxml.ElementTree import fromstring as safe_fromstring
 from numpy.typing import ArrayLike
+from threadpoolctl import threadpool_limits
 
 from controllers.robot import mjcf_robot
 from controllers.robot.interface import Robot
@@ -304,7 +305,10 @@ class ToolChain:
         p ← p + R · offset, then the site's offset and rotation: the same numbers as
         ``mj_kinematics`` row by row, up to round-off (checked by a test). The N rotations are
         kept stacked as one (3N, 3) matrix, so that each product with a constant matrix is one
-        BLAS call: R · Rⱼ = R + sin θ (R K) + (1 − cos θ)(R K²).
+        BLAS call: R · Rⱼ = R + sin θ (R K) + (1 − cos θ)(R K²). The products run on one
+        BLAS thread: they are memory-bound, and OpenBLAS's threads waiting for a busy core made
+        them ≈ 20× slower on a loaded two-core machine (measured: 20,000 poses in 0.04 s on one
+        thread, 0.81 s on two).
 
         Args:
             q: Joint positions, shape (N, 6) [rad].
@@ -318,6 +322,10 @@ class ToolChain:
         qa = np.asarray(q, dtype=np.float64)
         if qa.ndim != 2 or qa.shape[1] != 6:
             raise ConfigError("q", qa.shape, "must have shape (N, 6)")
+        with threadpool_limits(limits=1, user_api="blas"):
+            return self._poses(qa)
+
+    def _poses(self, qa: FloatArray) -> tuple[FloatArray, FloatArray]:
         n = qa.shape[0]
         R = np.tile(np.eye(3), (n, 1))  # (3N, 3): rows 3k…3k+2 are the k-th rotation
         p = np.zeros((n, 3))
