@@ -102,13 +102,24 @@ def shoulder_and_reach(robot: Robot) -> tuple[FloatArray, float]:
 def site_for(robot: Robot, tip_radius: float = 0.01) -> TaskSite:
     """The arm's task site: its known one, else the one :func:`find_site` finds.
 
+    A known site is the built-in arm's with its own tool: the same arm with another tool
+    offset (a zero one, say) gets the site that :func:`find_site` finds for it.
+
     Raises:
         ConfigError: If no candidate site fits the arm.
     """
     known = KNOWN_SITES.get(robot.name)
-    if known is not None:
+    if known is not None and _as_built(robot):
         return known
     return find_site(robot, tip_radius)
+
+
+def _as_built(robot: Robot) -> bool:
+    """Whether ``robot`` has its built-in arm's tool offset (a known site is for that tool)."""
+    from controllers.robot.arms import BUILT_IN
+
+    spec = BUILT_IN.get(robot.name)
+    return spec is not None and spec.make().tool_offset == robot.description.tool_offset
 
 
 def find_site(robot: Robot, tip_radius: float = 0.01) -> TaskSite:

@@ -112,3 +112,27 @@ def test_torque_saturation_acts_on_the_plant_arms_limits() -> None:
     faults.plant(0.5, SimpleNamespace(torque_limits=limits))  # type: ignore[arg-type]
     out = faults.command(0.5, 1e3 * np.ones(6))
     np.testing.assert_array_equal(out, 0.5 * limits)
+
+
+#: Agreement of the plant's tool site with the arm's forward kinematics [m] (both evaluate the
+#: same chain in double precision; 1e-9 leaves room for round-off over six joints).
+TOOL_POSE_ATOL = 1e-9
+
+
+@pytest.mark.parametrize("name", ["puma560", "puma560-paper"])
+def test_a_zero_tool_offset_is_a_valid_arm_in_the_closed_loop(name: str) -> None:
+    from controllers.schemes.factory import make_scheme
+    from sim.loop import simulate
+    from sim.metrics import compute_metrics
+    from sim.workspace import scheme_settings, setup
+
+    arm = robot(name, tool_offset=0.0)
+    plant, task = setup("modified-hybrid", arm)
+    assert site_for(arm) != PUMA_SITE  # the paper's site is for the built-in 0.1 m tool
+    controller: Any = make_scheme("modified-hybrid", plant.robot, **scheme_settings(task))
+    trace = simulate(plant, controller, task, 0.3)
+    np.testing.assert_allclose(
+        trace.tool_pos[0], arm.fk(trace.q[1])[:3, 3], atol=TOOL_POSE_ATOL, rtol=0.0
+    )
+    m = compute_metrics(trace, task)
+    assert not m["diverged"] and m["time_to_contact_s"] is not None
