@@ -8,7 +8,7 @@ OUT    ?= out
 SWEEP_SAMPLES ?= 2
 TRACE_PROFILE ?= quick
 
-.PHONY: demo test lint docs pytest bench experiments graphviz chromium clean
+.PHONY: demo test lint docs pytest bench experiments graphviz chromium render clean
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -39,13 +39,27 @@ chromium:
 	  echo "      install it with: sudo apt-get install chromium"; \
 	fi
 
-# The main job: the model summary, the six schemes' circle tasks (figures, traces, metrics),
-# a small stability sweep, the hazard-trace tests with their mutation proof (quick hypothesis
-# profile; `forceguard trace` alone uses the thorough one), then the safety report built from
-# the records, the evidence and those outputs.
-demo: $(STAMP) graphviz
+# Debian's EGL with Mesa's software renderer, for `forceguard simulate --video` and the stills
+# in the safety report (MuJoCo's offscreen renderer, headless): installed when missing and we
+# are root; otherwise say how. Without it the videos and stills are skipped with a note.
+render:
+	@if ldconfig -p 2>/dev/null | grep -q 'libEGL_mesa\.so\.0'; then :; \
+	elif [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	  echo "installing Debian's EGL and Mesa (for the run videos and stills)"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    libegl1 libegl-mesa0 libgl1-mesa-dri >/dev/null; \
+	else \
+	  echo "note: no EGL (Mesa) found; videos and stills are skipped."; \
+	  echo "      install it with: sudo apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri"; \
+	fi
+
+# The main job: the model summary, the six schemes' circle tasks (figures, traces, metrics, a
+# still of each run), a small stability sweep, the hazard-trace tests with their mutation proof
+# (quick hypothesis profile; `forceguard trace` alone uses the thorough one), then the safety
+# report built from the records, the evidence and those outputs.
+demo: $(STAMP) graphviz render
 	$(VENV)/bin/forceguard info
-	$(VENV)/bin/forceguard simulate --scheme all --out $(OUT)
+	$(VENV)/bin/forceguard simulate --scheme all --out $(OUT) --still
 	$(VENV)/bin/forceguard sweep --samples $(SWEEP_SAMPLES) --workers 2 --out $(OUT)/sweep
 	FORCEGUARD_TRACE_PROFILE=$(TRACE_PROFILE) $(VENV)/bin/forceguard trace --mutate --junit $(OUT)/evidence/trace-junit.xml
 	$(VENV)/bin/forceguard report --out $(OUT) --evidence $(OUT)/evidence/trace-junit.xml
@@ -57,7 +71,7 @@ lint: $(STAMP)
 	$(VENV)/bin/mypy
 	$(VENV)/bin/lint-imports
 
-pytest: $(STAMP) graphviz chromium
+pytest: $(STAMP) graphviz chromium render
 	$(PY) -m pytest -q
 
 # The documentation site (mkdocs, Material): any warning fails the build. The API and CLI

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -126,6 +127,8 @@ def run_scheme(
     seed: int = 0,
     figures: bool = True,
     robot: Any = "puma560",
+    video: Path | None = None,
+    still: bool = False,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -140,6 +143,8 @@ def run_scheme(
         figures: Whether to write the PNG figures.
         robot: A built-in arm's name or a :class:`controllers.Robot`; the plant, the task's
             site and the controller's model are this arm.
+        video: Write the run's video here (``.mp4`` or ``.gif``, :mod:`sim.video`).
+        still: Write ``still.png`` (the last frame rendered) under ``out_dir/scheme``.
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -169,6 +174,11 @@ def run_scheme(
             control_period=plant.control_period,
         )
         controller = guarded
+    states: Any = None
+    if guarded is not None and (video is not None or still):
+        from sim.video import GuardStates
+
+        states = controller = GuardStates(guarded)
     trace = simulate(
         plant, controller, task, duration or task.nominal_duration, hooks, scheme=scheme
     )
@@ -183,10 +193,12 @@ def run_scheme(
     if guarded is not None:
         metrics["events"] = [e.to_dict() for e in guarded.events]
         metrics["safe_state"] = guarded.safe_state.name
-    if out_dir is not None:
-        folder = out_dir / scheme
+    folder = None if out_dir is None else out_dir / scheme
+    still_path = folder / "still.png" if still and folder is not None else None
+    files = _render(scheme, plant, trace, states, video, still_path)
+    if folder is not None:
         folder.mkdir(parents=True, exist_ok=True)
-        files = {"trace": str(trace.save(folder / "trace.npz"))}
+        files["trace"] = str(trace.save(folder / "trace.npz"))
         if figures:
             from sim.plots import circle_figure, force_figure
 
@@ -198,7 +210,25 @@ def run_scheme(
         files["metrics"] = str(metrics_path)
         metrics["files"] = files
         metrics_path.write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
+    elif files:
+        metrics["files"] = files
     return metrics
+
+
+def _render(
+    scheme: str, plant: Any, trace: Any, states: Any, video: Path | None, still: Path | None
+) -> dict[str, str]:
+    """The run's video and still (:mod:`sim.video`), when asked; a note when they are skipped."""
+    if video is None and still is None:
+        return {}
+    from sim.video import render_outputs
+
+    if still is not None:
+        still.parent.mkdir(parents=True, exist_ok=True)
+    files, skipped = render_outputs(plant, trace, states, video=video, still=still)
+    if skipped is not None:
+        print(f"note: {scheme}: video and still skipped: {skipped}", file=sys.stderr)
+    return files
 
 
 def _summary(m: dict[str, Any]) -> str:
@@ -242,6 +272,30 @@ def check_faults(specs: list[str] | None, schemes: tuple[str, ...], duration: fl
             )
 
 
+def check_video(value: str | None, schemes: tuple[str, ...]) -> Path | None:
+    """``--video FILE``, checked before the run (one scheme, a known suffix).
+
+    An ``.mp4`` without its encoder is a note, not an error: the run goes on without a video.
+
+    Raises:
+        UsageError: With several schemes, or on a suffix other than ``.mp4`` or ``.gif``.
+    """
+    if value is None:
+        return None
+    if len(schemes) != 1:
+        raise UsageError(f"--video {value}: one video per run; valid: with one --scheme")
+    from sim.errors import ConfigError
+    from sim.video import VideoUnavailableError, check_video_path
+
+    try:
+        return check_video_path(value)
+    except ConfigError as exc:
+        raise UsageError(f"--video {value}: {exc.reason}") from None
+    except VideoUnavailableError as exc:
+        print(f"note: video skipped: {exc.missing}", file=sys.stderr)
+        return None
+
+
 def handle(args: argparse.Namespace) -> int:
     """Run the sub-command; returns the exit code (2 on a usage error)."""
     schemes = parse_schemes(args.scheme)
@@ -253,6 +307,9 @@ def handle(args: argparse.Namespace) -> int:
     check_settings(schemes, settings, robot)
     check_faults(args.fault, schemes, duration)
     out = None if args.out is None else Path(args.out)
+    video = check_video(args.video, schemes)
+    if args.still and out is None:
+        raise UsageError("--still writes OUT/<scheme>/still.png; valid: with --out OUT")
     results = []
     for scheme in schemes:
         m = run_scheme(
@@ -264,6 +321,8 @@ def handle(args: argparse.Namespace) -> int:
             use_guard=args.guard,
             seed=args.seed,
             robot=robot,
+            video=video,
+            still=args.still,
         )
         results.append(m)
         if not args.json:
@@ -313,6 +372,16 @@ def register(subparsers: Any) -> None:
         "--guard", action="store_true", help="wrap the controller in the default safety monitors"
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the fault set (default 0)")
+    p.add_argument(
+        "--video",
+        metavar="FILE",
+        help="render the run headless into FILE (.mp4 or .gif): path, contact force, guard state",
+    )
+    p.add_argument(
+        "--still",
+        action="store_true",
+        help="with --out: also render OUT/<scheme>/still.png (the run's last frame)",
+    )
     add_robot_argument(p)
     add_set_argument(
         p, "scheme configuration override, e.g. ki=0.002 or pd_omega_n=40 (repeatable)"
@@ -325,6 +394,7 @@ __all__ = [
     "UsageError",
     "add_robot_argument",
     "check_faults",
+    "check_video",
     "handle",
     "parse_duration",
     "parse_robot",

@@ -50,4 +50,16 @@ class PlantError(SimError, ValueError):
         super().__init__(problem)
 
 
-__all__ = ["ConfigError", "PlantError", "SimError", "TaskError"]
+class VideoUnavailableError(SimError, RuntimeError):
+    """The video cannot be made here: no headless OpenGL, or no encoder for the format.
+
+    Attributes:
+        missing: What is missing, and how to install it (one line).
+    """
+
+    def __init__(self, missing: str) -> None:
+        self.missing = missing
+        super().__init__(missing)
+
+
+__all__ = ["ConfigError", "PlantError", "SimError", "TaskError", "VideoUnavailableError"]
