@@ -1,9 +1,12 @@
 """Run every benchmark script in this folder and write the documentation's performance page.
 
-Usage: ``python benchmarks/run_all.py [--no-write]`` (``make bench``). Each ``bench_*.py`` runs
-in its own interpreter with its default arguments and ``--json``, so that one benchmark's
-caches do not colour the next; their results, with the machine and the moment of the run,
-become ``docs/performance.md`` and ``docs/performance.json`` (:mod:`perf_page`).
+Usage: ``python benchmarks/run_all.py [--no-write] [--only NAME ...]`` (``make bench``). Each
+``bench_*.py`` runs in its own interpreter with its default arguments and ``--json``, so that
+one benchmark's caches do not colour the next; their results, with the machine and the moment
+of the run, become ``docs/performance.md`` and ``docs/performance.json`` (:mod:`perf_page`).
+``--only bench_cli`` re-runs the named benchmarks and replaces their results in the existing
+``performance.json`` (the others kept as they were measured); each replaced result carries
+the moment and load average of its own run (``measured``).
 """
 
 from __future__ import annotations
@@ -44,16 +47,33 @@ def run_one(script: Path) -> dict[str, Any]:
     return result
 
 
+def _loads(machine: dict[str, Any]) -> str:
+    return " ".join(f"{x:g}" for x in machine["load_average"])
+
+
 def main() -> int:
     """Run the benchmarks; write the page unless ``--no-write``."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-write", action="store_true", help="print the JSON, write no page")
+    ap.add_argument(
+        "--only", nargs="+", metavar="NAME", help="re-run these benchmarks only (e.g. bench_cli)"
+    )
     args = ap.parse_args()
+    scripts = sorted(HERE.glob("bench_*.py"))
     run: dict[str, Any] = {"machine": perf_page.machine(), "benchmarks": {}}
+    if args.only:
+        unknown = set(args.only) - {s.stem for s in scripts}
+        if unknown:
+            ap.error(f"unknown benchmark {sorted(unknown)}; valid: {[s.stem for s in scripts]}")
+        scripts = [s for s in scripts if s.stem in args.only]
+        run = json.loads(perf_page.DATA.read_text(encoding="utf-8"))
     failed = []
-    for script in sorted(HERE.glob("bench_*.py")):
+    for script in scripts:
         print(f"=== {script.name} ===", flush=True)
         result = run_one(script)
+        if args.only and "skipped" not in result:
+            m = perf_page.machine()
+            result = {"measured": f"{m['date']}, load {_loads(m)}", **result}
         run["benchmarks"][script.stem] = result
         if "skipped" in result:
             print(f"  not run: {result['skipped']}", file=sys.stderr)
