@@ -152,9 +152,6 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         "nonlinear_effects": _median_us(lambda: robot.nonlinear_effects(q, dq), 5000, repeat),
         "ik_near (cached)": _median_us(lambda: robot.ik(T, near=q), 5000, repeat),
         "ik_near solve": _median_us(lambda: robot._ik.solve_near(pose, ql), 5000, repeat),
-        "ik_near solve (Python)": _median_us(
-            lambda: robot._ik._solve_near_py(pose, ql), 5000, repeat
-        ),
         "scheme model terms": _median_us(lambda: terms.update(q, dq), 5000, repeat),
         "task.reference": _median_us(lambda: ref(2.0), 5000, repeat),
     }

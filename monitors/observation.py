@@ -27,6 +27,9 @@ _NAN44.flags.writeable = False
 _NAN66 = np.full((6, 6), np.nan)
 _NAN66.flags.writeable = False
 _new = tuple.__new__  # an Observation without the named tuple's Python-level __new__
+_empty = np.empty
+_HIST = 16  # controllers.kernels.model_kernel.HIST (not imported: that module is compiled)
+_OUT = 28  # controllers.kernels.model_kernel.OUT
 
 
 class Observation(NamedTuple):
@@ -115,69 +118,18 @@ class Observation(NamedTuple):
         return self.tool_pose[:3, :3]
 
 
-class _DhElbow:
-    """Origin of standard-DH frame 2 by closed form (the elbow point of a DH-described arm).
-
-    p₂ = p₁ + R₀₁·(a₂ cos q₂, a₂ sin q₂, d₂), p₁ = (a₁ cos q₁, a₁ sin q₁, d₁),
-    R₀₁ = Rz(q₁)·Rx(α₁) — a few float operations instead of a full forward kinematics.
-    """
-
-    def __init__(self, links: object) -> None:
-        l1, l2 = links[0], links[1]  # type: ignore[index]
-        self.d1, self.a1 = float(l1.d), float(l1.a)
-        self.sa, self.ca = math.sin(float(l1.alpha)), math.cos(float(l1.alpha))
-        self.d2, self.a2 = float(l2.d), float(l2.a)
-        self._k = (self.a1, self.a2, self.d1, self.d2, self.ca, self.sa)
-
-    def __call__(self, q: list[float]) -> list[float]:
-        a1, a2, d1, z, ca, sa = self._k
-        q0, q1 = q[0], q[1]
-        c1, s1 = math.cos(q0), math.sin(q0)
-        x, y = a2 * math.cos(q1), a2 * math.sin(q1)
-        return [
-            a1 * c1 + c1 * x - s1 * ca * y + s1 * sa * z,
-            a1 * s1 + s1 * x + c1 * ca * y - c1 * sa * z,
-            d1 + sa * y + ca * z,
-        ]
-
-
-def elbow_function(robot: Robot) -> Callable[[list[float]], list[float]]:
-    """The elbow point q ↦ p [m] as floats, the DH closed form where it is the robot's.
-
-    The closed form is used when it equals the robot's own
-    :meth:`~controllers.robot.interface.Robot.elbow_position` (checked at a generic q), else
-    that method itself.
-
-    The description's link table is standard DH for the built-in arms; an arm whose table is
-    not (or whose elbow point is another frame) fails the check and is asked every step.
-    """
-
-    def asked(q: list[float]) -> list[float]:
-        p: list[float] = robot.elbow_position(np.array(q)).tolist()
-        return p
-
-    q = [0.3, -0.7, 1.1, 0.2, -0.4, 0.9]
-    try:
-        f = _DhElbow(robot.description.links)
-        closed = f(q)
-    except (TypeError, IndexError, AttributeError, ValueError):
-        return asked
-    ok = np.allclose(closed, asked(q), atol=1e-12, rtol=0)
-    return f if ok else asked
-
-
 class ObservationBuilder:
     """Builds one :class:`Observation` per step and remembers what the next one needs.
 
-    The builder evaluates the model itself, through the one robot interface
-    (:class:`controllers.robot.interface.Robot`): ``fk_jacobian`` at q (T and J from one
-    forward pass), ``inverse_dynamics`` for the
-    residual's M(q)q̈ + C(q, q̇)q̇ + g(q) (RNEA: a different algorithm from the controllers'
-    CRBA + non-linear effects), ``ik_near_reference(R, p, near)`` — the array form of
-    ``ik(T, near=q)``, for T = [R, p; 0, 1] with R known to be a rotation — for the IK of the
-    reference, and the elbow point (:func:`elbow_function`). The guard gives it a model
-    instance of its own, so that none of these shares a cache or a buffer with the
-    controller's model (the independent channel).
+    The builder evaluates the model itself, in one compiled call per step (the robot's
+    :meth:`~controllers.robot.interface.Robot.compiled_model`, built from its description and
+    IK family): the forward kinematics and the Jacobian at q, the elbow point,
+    the IK of the reference nearest q (the arm's compiled closed form; a reference it does not
+    solve is asked of the robot's ``ik_near_reference``, which answers or says why not) and
+    the residual's M(q)q̈ + C(q, q̇)q̇ + g(q) by the recursive Newton–Euler algorithm. That
+    evaluation is an implementation of its own of the rigid-body model, not the controllers'
+    Pinocchio model, and the builder's instance shares no cache or buffer with anything (the
+    independent channel).
 
     Given the wrapped controller's own model terms of the step (``terms``: only with the
     guard's explicit ``share_model=True``), T and J are the controller's and the residual's
@@ -197,13 +149,17 @@ class ObservationBuilder:
         self._robot = robot
         self._period = control_period
         self._p14 = 1.4 * control_period
-        self._elbow = elbow_function(robot)
         self._residual = residual
         # the array form of ik(T, near=q) for T = [R, p; 0, 1], R known to be a rotation (a
-        # CartesianReference checked it): every IK family offers it, compiled on the arrays
+        # CartesianReference checked it): asked when the compiled closed form gives no answer
         self._ik_near: Callable[[FloatArray, FloatArray, FloatArray], list[float]] = (
             robot.ik_near_reference
         )
+        model = robot.compiled_model()  # its own instance: no data shared with anything
+        self._observe = model.observe
+        self._mp, self._ikp = model.mp, model.ikp
+        self._M0 = np.zeros((6, 6))  # (the kernel's M and nle when the model is its own)
+        self._nle0 = np.zeros(6)
         self.reset()
 
     def reset(self) -> None:
@@ -212,7 +168,9 @@ class ObservationBuilder:
         self._force_prev: list[float] | None = None
         self._elbow_prev: list[float] | None = None
         self._ik_prev: list[float] | None = None
-        self._dq_prev: FloatArray | None = None
+        self._dq_prev: bool = False  # whether the kernel's history holds a previous q̇
+        #: the compiled model's history: previous q̇, applied τ, 1/Δt, flags (model_kernel.H_*)
+        self._hist = np.zeros(_HIST)
         self.tau_request: list[float] | None = None
         #: The torque the guard sent at the previous step (what the plant applied), 6 values
         #: [N·m] (a list or an array).
@@ -285,90 +243,74 @@ class ObservationBuilder:
             self._force_prev = None
             self._elbow_prev = None
             self._ik_prev = None
-            self._dq_prev = None
+            self._dq_prev = False
             return Observation(
                 t, dt, missed, False, ", ".join(bad), state, ql, dql, reference, wrench, force,
                 force_norm, moment_norm, force_prev, wrench.stamp, _NAN3, _NAN44, _NAN66, math.nan,
                 math.nan, _NAN6, math.nan, _NAN3, math.nan, None, ik_prev, "inputs not finite",
                 self.tau_request, None, 0.0,
             )  # fmt: skip
-        robot = self._robot
         q = state.q
         dq = state.dq
-        if terms is not None:
-            T, J = terms.T, terms.J  # the controller's evaluation at this very state (shared)
+        hist = self._hist
+        tau = self.tau_applied
+        if self._dq_prev and tau is not None and self._residual:
+            hist[6:12] = tau  # (H_TAU)
+            hist[12] = 1.0 / dt  # (H_INV_DT)
+            hist[13] = 1.0  # (H_RESIDUAL)
         else:
-            T, J = robot.fk_jacobian(q)  # one forward pass
-        twist = J.dot(dq).tolist()
-        v0, v1, v2 = twist[:3]
-        elbow = self._elbow(ql)
+            hist[13] = 0.0
+        if terms is None:  # the guard's own model: T, J, RNEA and IK evaluated here
+            T, J = _empty((4, 4)), _empty((6, 6))
+            M, nle, given_ik = self._M0, self._nle0, False
+            hist[14] = 0.0  # (H_SHARED)
+        else:  # the controller's evaluation at this very state (share_model=True)
+            T, J, M, nle = terms.T, terms.J, terms.M, terms.nle
+            # the controller solved this very question at this very q (the modified hybrid in
+            # contact): its answer is the nearest solution, inside the limits
+            given_ik = terms.ik_reference_of is reference
+            hist[14] = 1.0
+        hist[15] = 1.0 if given_ik else 0.0  # (H_SKIP_IK)
+        out = _empty(_OUT)
+        ik_status = self._observe(
+            self._mp, self._ikp, q, dq, wrench.vector, reference.rotation, reference.position,
+            hist, T, J, M, nle, out,
+        )  # fmt: skip
+        o = out.tolist()
+        twist = o[0:6]
+        elbow = o[6:9]
         ep = self._elbow_prev
         if ep is None:
             elbow_speed = 0.0
         else:
             e0, e1, e2 = elbow[0] - ep[0], elbow[1] - ep[1], elbow[2] - ep[2]
             elbow_speed = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) / dt
-        # the tool pose and the reference pose as floats: the pose error
-        (t00, t01, t02, tx), (t10, t11, t12, ty), (t20, t21, t22, tz), _ = T.tolist()
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = reference.rotation.tolist()
-        px, py, pz = reference.position.tolist()
-        ex, ey, ez = px - tx, py - ty, pz - tz
-        cos = 0.5 * (
-            r00 * t00 + r01 * t01 + r02 * t02 + r10 * t10 + r11 * t11 + r12 * t12 + r20 * t20
-            + r21 * t21 + r22 * t22 - 1.0
-        )  # fmt: skip
-        # (clamped against round-off; a NaN stays NaN)
-        if -1.0 <= cos <= 1.0:
-            angle = math.acos(cos)
-        else:
-            angle = math.nan if cos != cos else (0.0 if cos > 1.0 else math.pi)
         ik_ref: list[float] | None
         problem = ""
-        try:
-            if terms is not None and terms.ik_reference_of is reference:
-                # the controller solved this very question at this very q (the modified hybrid
-                # in contact): its answer is the nearest solution, inside the limits
-                ik_ref = list(terms.ik_reference or ())
-            else:  # ik(T, near=q) of the reference's own (checked) rotation and position
+        if ik_status == 0:  # (model_kernel.IK_SOLVED)
+            ik_ref = o[12:18]
+        elif given_ik:
+            ik_ref = list(terms.ik_reference or ())  # type: ignore[union-attr]
+        else:  # ik(T, near=q) of the reference's own (checked) rotation and position
+            try:
                 ik_ref = self._ik_near(reference.rotation, reference.position, q)
-        except (ControllersError, ValueError, ArithmeticError) as exc:
-            ik_ref, problem = None, f"IK of the reference failed: {exc}"
-        residual = None
-        scale_ = 0.0
-        dq_prev, tau = self._dq_prev, self.tau_applied
-        if dq_prev is not None and tau is not None and self._residual:
-            # r = M(q)·(q̇ − q̇_prev)/Δt + C(q, q̇)q̇ + g(q) − τ − Jᵀ·F: the products in numpy,
-            # the rest on the six floats (cheaper than four more 6-vector operations)
-            jtf = wrench.vector.dot(J).tolist()  # = Jᵀ·F
-            tl = tau if type(tau) is list else np.asarray(tau, dtype=np.float64).tolist()
-            inv_dt = 1.0 / dt
-            if terms is None:  # M(q)·q̈ + C(q, q̇)q̇ + g(q) by the guard's own RNEA
-                ddq = dq - dq_prev
-                ddq *= inv_dt
-                b0, b1, b2, b3, b4, b5 = robot.inverse_dynamics(q, dq, ddq).tolist()
-            else:  # from the controller's M and nle (share_model=True)
-                a0, a1, a2, a3, a4, a5 = terms.M.dot(dq - dq_prev).tolist()
-                n0, n1, n2, n3, n4, n5 = terms.nle.tolist()
-                b0, b1, b2 = a0 * inv_dt + n0, a1 * inv_dt + n1, a2 * inv_dt + n2
-                b3, b4, b5 = a3 * inv_dt + n3, a4 * inv_dt + n4, a5 * inv_dt + n5
-            c0, c1, c2, c3, c4, c5 = tl
-            d0, d1, d2, d3, d4, d5 = jtf
-            residual = [  # (unrolled: no comprehension frame on the hot path)
-                b0 - c0 - d0, b1 - c1 - d1, b2 - c2 - d2, b3 - c3 - d3, b4 - c4 - d4, b5 - c5 - d5
-            ]  # fmt: skip
-            j0, j1, j2, j3, j4, j5 = jtf
-            scale_ = max(j0, -j0, j1, -j1, j2, -j2, j3, -j3, j4, -j4, j5, -j5)  # max |·|
-        self._dq_prev = dq
+            except (ControllersError, ValueError, ArithmeticError) as exc:
+                ik_ref, problem = None, f"IK of the reference failed: {exc}"
+        if hist[13]:
+            residual: list[float] | None = o[18:24]
+            scale_ = o[24]
+        else:
+            residual, scale_ = None, 0.0
+        self._dq_prev = True
         self._force_prev = force
         self._elbow_prev = elbow
         self._ik_prev = ik_ref
         return _new(Observation, (
             t, dt, missed, True, "", state, ql, dql, reference, wrench, force, force_norm,
-            moment_norm, force_prev, wrench.stamp, [tx, ty, tz], T, J,
-            math.sqrt(ex * ex + ey * ey + ez * ez), angle, twist,
-            math.sqrt(v0 * v0 + v1 * v1 + v2 * v2), elbow, elbow_speed, ik_ref, ik_prev,
+            moment_norm, force_prev, wrench.stamp, o[25:28], T, J,
+            o[9], o[10], twist, o[11], elbow, elbow_speed, ik_ref, ik_prev,
             problem, self.tau_request, residual, scale_,
         ))  # fmt: skip
 
 
-__all__ = ["Observation", "ObservationBuilder", "elbow_function"]
+__all__ = ["Observation", "ObservationBuilder"]

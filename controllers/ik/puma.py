@@ -1,7 +1,8 @@
 """The Puma family behind the family interface that :class:`~controllers.robot.arm.Arm` uses.
 
-The solver is :mod:`controllers.robot.ik` (all eight labelled solutions) and
-:mod:`controllers.robot.ik_near` (the nearest one).
+The solver is compiled, :mod:`controllers.kernels.ik_kernel` (all eight solutions and the
+nearest one), behind :mod:`controllers.robot.ik` (branch labels, joint ranges) and
+:mod:`controllers.robot.ik_near` (the nearest one, with its input checks).
 """
 
 from __future__ import annotations
@@ -43,22 +44,11 @@ class PumaSolver:
 
     def near(self, pose: FloatArray, near: FloatArray) -> FloatArray:
         """The solution nearest ``near`` (6,) [rad] of a checked pose (4×4)."""
-        return np.array(self.ik.solve_near(pose.ravel().tolist(), near.tolist(), False))
+        return self.ik.solve_near_pose(pose, near)
 
     def near_reference(self, R: FloatArray, p: FloatArray, near: FloatArray) -> list[float]:
-        """The solution nearest ``near`` of [R, p; 0, 1] (float64 arrays, R a rotation).
-
-        The compiled common path on the arrays; a pose it does not solve (singular, or bad
-        input) goes through :meth:`~controllers.robot.ik_near.NearestIK.solve_near`, which
-        checks and raises.
-        """
-        sol = self.ik.solve_near_arrays(R, p, near)
-        if sol is not None:
-            return sol
-        pose = np.eye(4)
-        pose[:3, :3] = R
-        pose[:3, 3] = p
-        return self.ik.solve_near(pose.ravel().tolist(), near.tolist(), True)
+        """The solution nearest ``near`` of [R, p; 0, 1] (float64 arrays, R a rotation)."""
+        return self.ik.solve_near_arrays(R, p, near)
 
 
 __all__ = ["PumaSolver"]

@@ -3,9 +3,9 @@
 Each law gives the joint error itself (the customary law solves J e = X_ref ⊖ X), so the PD
 never asks which law it has. What compiled code cannot do is asked of the caller by a status,
 and the call is repeated with the answer in ``aux`` (the step changes nothing before it
-returns DONE): the pseudo-inverse of a singular J (NEED_PINV), and an IK solution off the
-compiled closed form's regular path or outside the joint limits (NEED_IK_MEAS, NEED_IK_REF),
-which the law answers through the robot's own ``ik``
+returns DONE): the pseudo-inverse of a singular J (NEED_PINV), and an IK solution the
+compiled closed form does not give (an unreachable pose) or outside the joint limits
+(NEED_IK_MEAS, NEED_IK_REF), which the law answers through the robot's own ``ik``
 (:meth:`controllers.schemes.laws.ModifiedLaw.target`). With ``FORCEGUARD_KERNELS=0`` the same
 functions run interpreted.
 
@@ -21,7 +21,7 @@ import numpy as np
 
 from controllers.ik import opw, ur
 from controllers.ik.compiled import Kernel
-from controllers.kernels.ik_kernel import GENERAL, SOLVED, ik_near
+from controllers.kernels.ik_kernel import SOLVED, ik_near
 from controllers.kernels.jit import ENABLED, njit
 from controllers.kernels.params import IK_NONE, IK_PUMA, IK_UR
 from controllers.schemes.rotation import so3_log9
@@ -47,8 +47,8 @@ NEED_PINV = 2
 #: the compiled path; call again with it in ``aux`` (A_QM, A_HAS_QM).
 NEED_IK_MEAS = 3
 #: Status: the IK of the target (position in ``ask[0:3]``, the reference's rotation; the q_m
-#: it is compared with in ``ask[3:9]``) is off the compiled path or outside the joint limits;
-#: call again with it in ``aux`` (A_QREF, A_HAS_QREF).
+#: it is compared with in ``ask[3:9]``) is not given by the compiled closed form or outside the
+#: joint limits; call again with it in ``aux`` (A_QREF, A_HAS_QREF).
 NEED_IK_REF = 4
 
 #: ``aux`` layout: what the caller hands in after a NEED_* status (length AUX).
@@ -186,11 +186,11 @@ def law_error(
     if actual:
         for i in range(6):
             qm[i] = q[i]
-    elif not _ik(prm, R_m, pm, q, aux, A_QM, A_HAS_QM, qm):
+    elif not solve_ik(prm, R_m, pm, q, aux, A_QM, A_HAS_QM, qm):
         for i in range(3):
             ask[i] = pm[i]
         return NEED_IK_MEAS
-    if not _ik(prm, R_ref, pr, q, aux, A_QREF, A_HAS_QREF, qref):
+    if not solve_ik(prm, R_ref, pr, q, aux, A_QREF, A_HAS_QREF, qref):
         for i in range(3):
             ask[i] = pr[i]
         for i in range(6):
@@ -202,7 +202,7 @@ def law_error(
 
 
 @njit
-def _ik(
+def solve_ik(
     prm: FloatArray,
     R: FloatArray,
     p: FloatArray,
@@ -226,7 +226,7 @@ def _ik(
         return False
     if kind == IK_PUMA:
         c = prm[P_IK : P_IK + 10]
-        return ik_near(c, R, p[0], p[1], p[2], q, out) != GENERAL and _within(prm, out)
+        return ik_near(c, R, p[0], p[1], p[2], q, out) == SOLVED and _within(prm, out)
     c = prm[int(prm[P_IK]) :]
     pose = np.zeros((4, 4))
     pose[3, 3] = 1.0
@@ -333,4 +333,5 @@ __all__ = [
     "so3_log",
     "solve6",
     "solve_given",
+    "solve_ik",
 ]

@@ -17,7 +17,7 @@ it: an ortho-parallel basis with axis 2 meeting axis 1, and a spherical wrist).
 from __future__ import annotations
 
 import sys
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -27,6 +27,9 @@ from controllers.robot.checks import MAX_ABS_ANGLE, MAX_ABS_SPEED, pose_flat, ve
 from controllers.robot.description import JointLimits, RobotDescription
 from controllers.robot.interface import IKSolutions
 from controllers.types import FloatArray
+
+if TYPE_CHECKING:
+    from controllers.robot.compiled_model import CompiledModel
 
 _NDARRAY = np.ndarray
 _F64 = np.dtype(np.float64)
@@ -123,8 +126,8 @@ class Arm:
     One-entry caches, keyed on the exact bytes of the arguments, answer a repeated question
     without recomputing (a controller and its guard ask the same ones in a control cycle):
     ``fk``/``jacobian``/``fk_jacobian`` share one forward pass, ``mass_matrix`` and
-    ``nonlinear_effects`` have one entry each, and ``ik(T, near=q)`` remembers its last
-    answer. ``inverse_dynamics`` (RNEA, one pass) gives M(q)q̈ + C(q, q̇)q̇ + g(q).
+    ``nonlinear_effects`` have one entry each. ``inverse_dynamics`` (RNEA, one pass) gives
+    M(q)q̈ + C(q, q̇)q̇ + g(q).
     """
 
     def __init__(self, description: RobotDescription, family: str, name: str | None = None) -> None:
@@ -132,9 +135,6 @@ class Arm:
         self._family = family
         self._name = description.name if name is None else name
         self._solver = family_solver(description, family)
-        self._near_pose: list[float] = []
-        self._near_q: list[float] = []
-        self._near_sol: list[float] = []
         import pinocchio as pin  # lazy: `import controllers` stays cheap
 
         from controllers.robot.dynamics import build_model
@@ -282,11 +282,14 @@ class Arm:
             arr = _array(pose).reshape(4, 4)
         if near is None:
             return self._solver.solutions(arr, _ZEROS6)
-        na, n = vector6(near, "near", MAX_ABS_ANGLE)
-        if pose == self._near_pose and n == self._near_q:
-            return _array(self._near_sol)
-        sol = self._solver.near(arr, na)  # a new array: the caller's
-        self._near_pose, self._near_q, self._near_sol = pose, n, sol.tolist()
+        if not (
+            type(near) is _NDARRAY
+            and near.dtype is _F64
+            and near.shape == _SHAPE6
+            and within6(near, MAX_ABS_ANGLE)
+        ):
+            near, _ = vector6(near, "near", MAX_ABS_ANGLE)  # converted, or refused with the name
+        sol: FloatArray = self._solver.near(arr, near)  # a new array: the caller's
         return sol
 
     def ik_near_reference(
@@ -375,6 +378,17 @@ class Arm:
         aa, _ = vector6(ddq, "ddq", _MAX_FLOAT)
         tau = self._rnea(self._model, self._data, qa, va, aa)  # a fresh array
         return tau
+
+    def compiled_model(self) -> CompiledModel:
+        """A new instance of the model as one compiled evaluation per step.
+
+        See :class:`~controllers.robot.compiled_model.CompiledModel`: the recursive
+        Newton–Euler algorithm and the forward kinematics on the description's chain, the IK of
+        the arm's compiled closed form; it shares no data with this object.
+        """
+        from controllers.robot.compiled_model import CompiledModel
+
+        return CompiledModel(self)
 
     def gravity(self, q: ArrayLike) -> FloatArray:
         """Gravity torques g(q), shape (6,) [N·m] (the torque that holds the arm still).

@@ -12,7 +12,7 @@ reflected motor inertias on M's diagonal.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Protocol, overload, runtime_checkable
 
@@ -50,6 +50,26 @@ class IKSolutions:
         """``np.asarray(solutions)`` is the (k, 6) array ``q`` (a copy)."""
         out: FloatArray = self.q.copy() if dtype is None else self.q.astype(dtype)  # type: ignore[call-overload]
         return out
+
+
+class ModelEvaluation(Protocol):
+    """An arm's model as one compiled evaluation per step (a runtime monitor's own channel).
+
+    ``observe(mp, ikp, q, dq, wrench, R_ref, p_ref, hist, T, J, M, nle, out) -> status`` is
+    :func:`controllers.kernels.model_kernel.observe` (its docstring has the layouts): forward
+    kinematics, the Jacobian at the tool point, the twist, the elbow point, the pose error to
+    a reference, its IK nearest q and the model residual by the recursive Newton–Euler
+    algorithm, from the arm's description.
+
+    Attributes:
+        observe: The compiled kernel.
+        mp: The chain parameters of the arm.
+        ikp: The parameters of the arm's compiled nearest-solution IK.
+    """
+
+    observe: Callable[..., int]
+    mp: FloatArray
+    ikp: FloatArray
 
 
 @runtime_checkable
@@ -155,5 +175,14 @@ class Robot(Protocol):
         """τ = M(q)·q̈ + C(q, q̇)·q̇ + g(q), shape (6,) [N·m]."""
         ...
 
+    def compiled_model(self) -> ModelEvaluation:
+        """A new instance of the arm's model as one compiled evaluation per step.
 
-__all__ = ["IKSolutions", "Robot"]
+        Built from the description and the IK family, it is an implementation of the
+        rigid-body model of its own (not Pinocchio) and shares no data with this object or any
+        other instance: the runtime guard's independent channel.
+        """
+        ...
+
+
+__all__ = ["IKSolutions", "ModelEvaluation", "Robot"]

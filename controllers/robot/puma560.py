@@ -59,6 +59,10 @@ class Puma560(Arm):
         super().__init__(desc, "puma", ARM_NAMES.get(desc.name, desc.name))
         self._ik: NearestIK = self._solver.ik  # type: ignore[attr-defined]
         self._solve_near = self._ik.solve_near
+        # ik_near_list's one-entry cache (pose, near, solution)
+        self._near_pose: list[float] = []
+        self._near_q: list[float] = []
+        self._near_sol: list[float] = []
 
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         return (Puma560, (self._desc,))
@@ -66,43 +70,13 @@ class Puma560(Arm):
     def __repr__(self) -> str:
         return f"Puma560({self._desc.name!r}, tool_offset={self._desc.tool_offset!r})"
 
-    # -- inverse kinematics -----------------------------------------------------------------
-    def ik(self, T: ArrayLike, near: ArrayLike | None = None) -> Any:
-        """Closed-form inverse kinematics of the tool pose T (see :meth:`Arm.ik`).
-
-        Without ``near``: all eight labelled solutions (an
-        :class:`~controllers.robot.interface.IKSolutions`; at a singular pose some rows
-        coincide). With ``near``: the nearest, (6,) [rad]; at the wrist singularity q4 is kept
-        from ``near``.
-
-        Raises:
-            UnreachablePose: If no configuration reaches T (carries the miss distance [m]).
-            InputError: If T or near is malformed.
-        """
-        if near is None:
-            return super().ik(T)
-        if type(T) is _NDARRAY and T.dtype is _F64 and T.shape == (4, 4):
-            pose: list[float] = T.ravel().tolist()  # checked by solve_near
-        else:
-            pose = pose_flat(T, "T")
-        if type(near) is _NDARRAY and near.dtype is _F64 and near.shape == (6,):
-            n: list[float] = near.tolist()  # range-checked by solve_near
-        else:
-            _, n = vector6(near, "near", MAX_ABS_ANGLE)
-        # a one-entry cache: a controller and its guard often ask the same question in a cycle
-        if pose == self._near_pose and n == self._near_q:
-            return _array(self._near_sol)
-        sol = self._solve_near(pose, n)
-        self._near_pose, self._near_q, self._near_sol = pose, n, sol
-        return _array(sol)
-
+    # -- inverse kinematics ----------------------------------------------------------------
     def ik_near_list(
         self, pose: list[float], near: list[float], *, checked: bool = True
     ) -> list[float]:
         """``ik(T, near=q)`` on plain lists: the hot path of the modified schemes.
 
-        Shares ``ik``'s one-entry cache (a guard asking ``ik(T, near=q)`` for the same pose
-        and q afterwards gets the answer without solving again).
+        Keeps a one-entry cache: the same pose and near again get the answer without solving.
 
         Args:
             pose: The desired tool pose, 16 floats (row-major 4×4, ``T.ravel().tolist()``).

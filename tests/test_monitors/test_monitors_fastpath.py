@@ -230,6 +230,22 @@ class _Counting:
         self.calls += 1
         return ROBOT.inverse_dynamics(q, dq, ddq)
 
+    def compiled_model(self):
+        """The compiled model, counting the steps it evaluates the model itself."""
+        from controllers.kernels.model_kernel import H_SHARED
+
+        model = ROBOT.compiled_model()
+        observe = model.observe
+
+        def counted(*args):
+            hist = args[7]
+            if hist[H_SHARED] == 0.0:  # not the controller's terms: its own FK, J, RNEA
+                self.calls += 1
+            return observe(*args)
+
+        model.observe = counted
+        return model
+
 
 class _StaleTerms:
     """A controller whose published terms belong to another state (a copy of q)."""
@@ -269,8 +285,8 @@ def test_the_guard_evaluates_its_own_model_unless_sharing_is_opted_in(make, shar
         g.compute(s, r, w)
     assert g.events == []
     assert kin.calls == 0  # never the model it was given (the controller's)
-    # own evaluation: FK and Jacobian every step and RNEA from the second step on
-    assert g.model.calls == (99 if evaluates else 0)
+    # own evaluation (FK, Jacobian, RNEA and IK in one compiled call) at every step
+    assert g.model.calls == (50 if evaluates else 0)
 
 
 def test_sharing_needs_a_controller_that_publishes_its_terms():

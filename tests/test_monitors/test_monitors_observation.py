@@ -1,4 +1,4 @@
-"""The observation builder: shared kinematics, the elbow closed form, the model residual."""
+"""The observation builder: the guard's own compiled model against Pinocchio's, the residual."""
 
 from __future__ import annotations
 
@@ -11,7 +11,6 @@ from hypothesis import strategies as st
 
 from controllers import CartesianReference, Puma560, RobotState, Wrench
 from monitors import ObservationBuilder
-from monitors.observation import _DhElbow, elbow_function
 
 DT = 1e-3  # [s]
 ROBOT = Puma560()
@@ -19,15 +18,24 @@ ROBOT = Puma560()
 RESIDUAL_ATOL = 1e-7
 R_WALL = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
 
-ELBOW = elbow_function(ROBOT)
+#: The guard's compiled model and Pinocchio are two implementations of the same rigid-body
+#: model: poses, Jacobians and points agree to round-off of lengths ≲ 1 m [m], [-].
+KINEMATICS_ATOL = 1e-12
 angles = st.lists(st.floats(-3.0, 3.0), min_size=6, max_size=6)
 
 
-@given(q=angles)
-def test_elbow_closed_form_matches_the_model(q):
-    f = ELBOW
-    assert isinstance(f, _DhElbow)  # the closed form, checked against the model at build
-    np.testing.assert_allclose(f(q), ROBOT.elbow_position(np.array(q)), atol=1e-12, rtol=0)
+@given(q=angles, dq=angles)
+def test_own_model_matches_pinocchio(q, dq):
+    qa, dqa = np.array(q), np.array(dq)
+    ref = CartesianReference(ROBOT.fk(qa)[:3, 3], ROBOT.fk(qa)[:3, :3])
+    o = ObservationBuilder(ROBOT, DT).build(RobotState(0.0, qa, dqa), ref, Wrench())
+    T, J = ROBOT.fk_jacobian(qa)
+    np.testing.assert_allclose(o.tool_pose, T, atol=KINEMATICS_ATOL, rtol=0)
+    np.testing.assert_allclose(o.tool_jacobian, J, atol=KINEMATICS_ATOL, rtol=0)
+    np.testing.assert_allclose(
+        o.elbow_position, ROBOT.elbow_position(qa), atol=KINEMATICS_ATOL, rtol=0
+    )
+    np.testing.assert_allclose(o.tool_twist, J @ dqa, atol=KINEMATICS_ATOL, rtol=0)
 
 
 @given(
@@ -69,8 +77,8 @@ def test_observation_shares_kinematics_and_counts_missed_cycles():
     o = b.build(RobotState(0.025, q, dq), ref, Wrench(np.ones(6), 0.025))
     assert o.missed == 24 and o.dt == pytest.approx(0.025, abs=1e-15)
     twist = ROBOT.jacobian(q) @ dq
-    np.testing.assert_allclose(o.tool_twist, twist, atol=1e-15, rtol=0)
-    assert o.tcp_speed == pytest.approx(float(np.linalg.norm(twist[:3])), abs=1e-15)
+    np.testing.assert_allclose(o.tool_twist, twist, atol=KINEMATICS_ATOL, rtol=0)
+    assert o.tcp_speed == pytest.approx(float(np.linalg.norm(twist[:3])), abs=KINEMATICS_ATOL)
     np.testing.assert_allclose(o.ik_reference, q, atol=1e-9, rtol=0)
     assert o.force_norm == pytest.approx(math.sqrt(3.0), abs=1e-15)
     bad = b.build(RobotState(0.026, q, np.full(6, np.nan)), ref, Wrench(np.zeros(6), 0.026))

@@ -78,38 +78,46 @@ def test_ik_near_reference_refuses_bad_input_like_ik(position, near, error) -> N
 
 
 @given(q=joint_vec, dn=st.tuples(*[unit] * 6).map(np.array), scale=st.sampled_from([0.0, 0.1, 3.0]))
-def test_compiled_ik_equals_the_python_solver(q: np.ndarray, dn: np.ndarray, scale: float) -> None:
+def test_compiled_ik_equals_its_interpreted_form(
+    q: np.ndarray, dn: np.ndarray, scale: float
+) -> None:
+    from controllers.kernels.ik_kernel import SOLVED, ik_near
+
     robot = Puma560()
-    solver = robot._ik
-    pose = robot.fk(q).ravel().tolist()
-    near = (q + scale * dn).tolist()
-    expected = solver._solve_near_py(pose, near)
-    got = solver.solve_near(pose, near)
+    T = robot.fk(q)
+    near = q + scale * dn
+    c = np.array(robot.ik_constants)
+    expected = np.full(6, 7.0)
+    got = np.full(6, 7.0)
+    args = (c, T[:3, :3], T[0, 3], T[1, 3], T[2, 3], near)
+    assert ik_near.py_func(*args, expected) == SOLVED
+    assert ik_near(*args, got) == SOLVED
     np.testing.assert_allclose(got, expected, atol=IK_ATOL, rtol=0.0)
+    np.testing.assert_allclose(robot.ik(T, near=near), expected, atol=IK_ATOL, rtol=0.0)
 
 
 @pytest.mark.parametrize("q5", [0.0, 1e-12, -1e-11])
-def test_compiled_ik_hands_the_wrist_singularity_to_python(q5: float) -> None:
-    from controllers.kernels.ik_kernel import GENERAL, ik_near_flat
+def test_compiled_ik_solves_the_wrist_singularity_keeping_q4(q5: float) -> None:
+    from controllers.kernels.ik_kernel import SOLVED, ik_near_flat
 
     robot = Puma560()
     q = np.array([0.1, 0.7, -3.0, 0.4, q5, -0.2])
     pose = robot.fk(q).ravel()
     out = np.full(6, 7.0)
-    assert ik_near_flat(np.array(robot.ik_constants), pose, q, out) == GENERAL
-    # and the model's answer (Python general path) keeps q4 from near, as documented
-    sol = robot.ik(robot.fk(q), near=q)
-    np.testing.assert_allclose(robot.fk(sol), robot.fk(q), atol=1e-9, rtol=0.0)
+    assert ik_near_flat(np.array(robot.ik_constants), pose, q, out) == SOLVED
+    assert out[3] == q[3]  # the free angle kept from near
+    np.testing.assert_allclose(robot.fk(out), robot.fk(q), atol=1e-9, rtol=0.0)
 
 
-def test_compiled_ik_hands_unreachable_and_boundary_poses_to_python() -> None:
-    from controllers.kernels.ik_kernel import GENERAL, ik_near_flat
+def test_compiled_ik_reports_unreachable_poses_with_the_miss() -> None:
+    from controllers.kernels.ik_kernel import OUT_OF_REACH, ik_near_flat
 
     robot = Puma560()
     T = robot.fk(Q_REG)
     T[:3, 3] *= 10.0  # far out of reach
     out = np.zeros(6)
-    assert ik_near_flat(np.array(robot.ik_constants), T.ravel(), Q_REG, out) == GENERAL
+    assert ik_near_flat(np.array(robot.ik_constants), T.ravel(), Q_REG, out) == OUT_OF_REACH
+    assert out[0] > 1.0  # [m]: the pose misses the workspace by metres
 
 
 @given(axis=st.tuples(unit, unit, unit), angle=st.floats(0.0, math.pi, allow_nan=False))
