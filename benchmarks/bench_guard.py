@@ -10,7 +10,8 @@ side by side, alternating repeats, fresh objects each repeat — through
 (c) the same with ``share_model=True`` (the observation from the controller's own model terms:
     the common-cause opt-in),
 
-and reports per-step medians [µs], the guard's overhead (b − a) and the ratio b/a. The split of
+and reports per-step medians [µs], the guard's overhead (b − a), the ratios b/a and c/a, and
+b/c (what the independent channel costs over sharing). The split of
 (b) comes from one more, instrumented replay: the controller's ``compute`` inside the guard
 (slower than alone, (a): the guard's work between two calls evicts the controller's data and
 code from the CPU caches — that difference is part of the overhead), the observation
@@ -161,6 +162,8 @@ def bench(scheme: str, steps: int, repeats: int) -> dict[str, Any]:
         "ratio": round(guarded_us / bare_us, 3),
         "shared_model_step_us": round(shared_us, r2),
         "shared_model_overhead_us": round(shared_us - bare_us, r2),
+        "shared_model_ratio": round(shared_us / bare_us, 3),
+        "own_over_shared": round(guarded_us / shared_us, 3),
         "acceptance_30us": guarded_us <= 30.0,
         "split_us": {k: round(v, r2) for k, v in _split(scheme, robot, inputs, steps).items()},
         "monitor_quick_us": {
@@ -190,7 +193,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['guarded_step_us']:.1f} µs (overhead {r['guard_overhead_us']:.1f} µs, "
             f"×{r['ratio']:.2f}; ≤ 30 µs: {r['acceptance_30us']}), share_model=True "
             f"{r['shared_model_step_us']:.1f} µs (overhead "
-            f"{r['shared_model_overhead_us']:.1f} µs)"
+            f"{r['shared_model_overhead_us']:.1f} µs, ×{r['shared_model_ratio']:.2f}); own model / "
+            f"shared ×{r['own_over_shared']:.2f}"
         )
         print("    repeats " + ", ".join(f"{k} {v}" for k, v in r["repeat_medians_us"].items()))
         print("    split   " + ", ".join(f"{k} {v:.2f}" for k, v in r["split_us"].items()))

@@ -150,7 +150,7 @@ def bench(repeat: int, control_period: float) -> dict[str, object]:
         "jacobian": _median_us(lambda: robot.jacobian(q), 5000, repeat),
         "mass_matrix": _median_us(lambda: robot.mass_matrix(q), 5000, repeat),
         "nonlinear_effects": _median_us(lambda: robot.nonlinear_effects(q, dq), 5000, repeat),
-        "ik_near (cached)": _median_us(lambda: robot.ik(T, near=q), 5000, repeat),
+        "ik(T, near=q)": _median_us(lambda: robot.ik(T, near=q), 5000, repeat),
         "ik_near solve": _median_us(lambda: robot._ik.solve_near(pose, ql), 5000, repeat),
         "scheme model terms": _median_us(lambda: terms.update(q, dq), 5000, repeat),
         "task.reference": _median_us(lambda: ref(2.0), 5000, repeat),

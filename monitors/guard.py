@@ -15,9 +15,10 @@ The guard never lets an exception or a non-finite torque out: a wrapped controll
 or returns NaN/inf, or any internal failure, is a category-0 stop with an event. (Only
 ``GuardConfig.finite_check=False``, for the mutation proof of SF-FINITE, switches that off.)
 
-The independent channel: the guard evaluates its own model — a copy of the robot model it is
-given, with its own Pinocchio data and caches — from the measured state (forward kinematics,
-Jacobian, RNEA, IK of the reference), and never reads the controller's arrays. Sharing the
+The independent channel: the guard evaluates its own model — the robot's compiled model (one
+call per step, an implementation of the rigid-body model apart from the controllers' Pinocchio
+model, sharing no data with it) — from the measured state (forward kinematics, Jacobian, RNEA,
+IK of the reference), and never reads the controller's arrays. Sharing the
 controller's model terms is the explicit opt-in ``guard(..., share_model=True)``: the
 common-cause path FMEA-028 names (see :class:`~monitors.reactions.GuardConfig`).
 

@@ -21,7 +21,7 @@ from controllers.errors import ConfigError, InputError, UnreachablePose
 from controllers.ik.compiled import Kernel, kernel
 from controllers.ik.nearest import NEAREST
 from controllers.robot.branch import BRANCHES, in_range
-from controllers.robot.checks import MAX_ABS_ANGLE
+from controllers.robot.checks import MAX_ABS_ANGLE, vector6
 from controllers.robot.description import JointLimits
 from controllers.robot.interface import IKSolutions
 from controllers.types import FloatArray
@@ -119,6 +119,9 @@ POSE_IN_FRAMES = kernel(_pose_in_frames)
 
 def _near_builder(solve: Callable[..., float], nearest: Callable[..., int]) -> Callable[..., float]:
     def solve_near(c: FloatArray, pose: FloatArray, near: FloatArray, buf: FloatArray) -> float:
+        for i in range(6):
+            if not abs(near[i]) <= MAX_ABS_ANGLE:  # (NaN fails too)
+                return BAD_NEAR
         miss = solve(c, pose, near, buf)
         if nearest(buf, near) < 0:
             return miss
@@ -128,7 +131,12 @@ def _near_builder(solve: Callable[..., float], nearest: Callable[..., int]) -> C
 
 
 def near_kernel(solve: Kernel) -> Kernel:
-    """The one-call kernel ``solve_near(c, pose, near, buf) -> −1 or miss`` (row 8 of buf)."""
+    """The one-call kernel ``solve_near(c, pose, near, buf) -> status`` (row 8 of buf).
+
+    The status is −1 when solved, the miss [m] (≥ 0) when no branch reaches the pose,
+    :data:`BAD_NEAR` when ``near`` is not finite or exceeds
+    :data:`~controllers.robot.checks.MAX_ABS_ANGLE`.
+    """
     return Kernel(_near_builder, (solve, NEAREST))
 
 
@@ -141,9 +149,6 @@ def _reference_builder(solve_near: Callable[..., float]) -> Callable[..., float]
         pose: FloatArray,
         buf: FloatArray,
     ) -> float:
-        for i in range(6):
-            if not abs(near[i]) <= MAX_ABS_ANGLE:  # (NaN fails too)
-                return BAD_NEAR
         for i in range(3):
             if not math.isfinite(p[i]):
                 return BAD_POSITION
@@ -151,7 +156,7 @@ def _reference_builder(solve_near: Callable[..., float]) -> Callable[..., float]
             pose[i, 1] = R[i, 1]
             pose[i, 2] = R[i, 2]
             pose[i, 3] = p[i]
-        return solve_near(c, pose, near, buf)
+        return solve_near(c, pose, near, buf)  # (which checks near)
 
     return solve_near_reference
 
@@ -205,6 +210,7 @@ class CompiledSolver:
         self._lower = np.asarray(limits.lower, dtype=np.float64)
         self._upper = np.asarray(limits.upper, dtype=np.float64)
         self._buf = np.zeros((9, 7))
+        self._row = self._buf[8, :6]  # the row the near kernels write (a view of _buf)
 
     def parameters(self) -> dict[str, object]:
         """The family's lengths [m], offsets [rad] and signs by name."""
@@ -218,7 +224,12 @@ class CompiledSolver:
         state["_solve"] = state["_near"] = state["_reference"] = (
             None  # compiled functions are rebuilt on demand
         )
+        del state["_row"]  # (a view: made again of the copied buffer)
         return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+        self._row = self._buf[8, :6]
 
     def solutions(self, pose: FloatArray, hint: FloatArray) -> IKSolutions:
         """Every solution of the pose (4×4, checked) with its branch label.
@@ -237,19 +248,21 @@ class CompiledSolver:
         return IKSolutions(q, tuple(b for b, k in zip(BRANCHES, keep, strict=True) if k))
 
     def near(self, pose: FloatArray, near: FloatArray) -> FloatArray:
-        """The solution nearest ``near`` (6,) [rad] as near + Δ, Δ wrapped; inputs checked.
+        """The solution nearest ``near`` (6,) [rad] as near + Δ, Δ wrapped; the pose checked.
 
         Raises:
             UnreachablePose: If no branch reaches the pose.
+            InputError: If ``near`` is not finite or exceeds MAX_ABS_ANGLE.
         """
         kern = self._near
         if kern is None:
             kern = self._near = self._near_kernel.compiled()
-        buf = self._buf
-        miss = kern(self.constants, pose, near, buf)
-        if miss >= 0.0:
-            raise UnreachablePose(miss, "no IK branch reaches the pose")
-        return buf[8, :6].copy()
+        status = kern(self.constants, pose, near, self._buf)
+        if status == -1.0:
+            return self._row.copy()
+        if status == BAD_NEAR:
+            vector6(near, "near", MAX_ABS_ANGLE)  # raises, naming the element
+        raise UnreachablePose(status, "no IK branch reaches the pose")
 
     def near_reference(self, R: FloatArray, p: FloatArray, near: FloatArray) -> list[float]:
         """The solution nearest ``near`` of T = [R, p; 0, 1], R known to be a rotation.
@@ -273,7 +286,7 @@ class CompiledSolver:
         buf = self._buf
         status = kern(self.constants, R, p, near, self._pose, buf)
         if status == -1.0:
-            sol: list[float] = buf[8, :6].tolist()
+            sol: list[float] = self._row.tolist()
             return sol
         if status == BAD_NEAR:
             raise InputError(

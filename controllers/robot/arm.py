@@ -59,7 +59,10 @@ class FamilySolver(Protocol):
         ...
 
     def near(self, pose: FloatArray, near: FloatArray) -> FloatArray:
-        """The solution nearest ``near``, (6,) [rad]."""
+        """The solution nearest ``near``, (6,) [rad], of a checked pose.
+
+        ``near`` is a float64 (6,) array, refused (InputError) when not finite or corrupt.
+        """
         ...
 
     def near_reference(self, R: FloatArray, p: FloatArray, near: FloatArray) -> list[float]:
@@ -282,13 +285,9 @@ class Arm:
             arr = _array(pose).reshape(4, 4)
         if near is None:
             return self._solver.solutions(arr, _ZEROS6)
-        if not (
-            type(near) is _NDARRAY
-            and near.dtype is _F64
-            and near.shape == _SHAPE6
-            and within6(near, MAX_ABS_ANGLE)
-        ):
+        if not (type(near) is _NDARRAY and near.dtype is _F64 and near.shape == _SHAPE6):
             near, _ = vector6(near, "near", MAX_ABS_ANGLE)  # converted, or refused with the name
+        # (the family's solver refuses a non-finite or corrupt near, naming it)
         sol: FloatArray = self._solver.near(arr, near)  # a new array: the caller's
         return sol
 

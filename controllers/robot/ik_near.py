@@ -7,6 +7,8 @@ Euclidean norm of the component-wise differences, each wrapped to [−π, π).
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from controllers.errors import InputError, UnreachablePose
@@ -19,6 +21,18 @@ MAX_NEAR = 1.0e3
 _array = np.array
 _empty = np.empty
 _F64 = np.float64
+
+
+_KERNELS: list[Any] = []
+
+
+def _kernels() -> Any:
+    """:mod:`controllers.kernels.ik_kernel`, imported on first use (it loads numba)."""
+    if not _KERNELS:
+        from controllers.kernels import ik_kernel
+
+        _KERNELS.append(ik_kernel)
+    return _KERNELS[0]
 
 
 class NearestIK(PumaIK):
@@ -43,10 +57,8 @@ class NearestIK(PumaIK):
         """
         if checked:
             self._check(pose, near)
-        from controllers.kernels.ik_kernel import ik_near_flat
-
         out = _empty(6)
-        status = ik_near_flat(self._c, _array(pose, _F64), _array(near, _F64), out)
+        status = _kernels().ik_near_flat(self._c, _array(pose, _F64), _array(near, _F64), out)
         return self._answer(status, out, pose, near)
 
     def solve_near_pose(self, T: FloatArray, near: FloatArray) -> FloatArray:
@@ -55,10 +67,8 @@ class NearestIK(PumaIK):
         Raises:
             UnreachablePose: If the pose is out of reach.
         """
-        from controllers.kernels.ik_kernel import ik_near_pose
-
         out = _empty(6)
-        status = ik_near_pose(self._c, T, near, out)
+        status = _kernels().ik_near_pose(self._c, T, near, out)
         if status == 0:
             return out
         return _array(self._answer(status, out, T.ravel().tolist(), near.tolist()))
@@ -75,10 +85,8 @@ class NearestIK(PumaIK):
             UnreachablePose: If the pose is out of reach.
             InputError: If ``p`` or ``near`` is not finite (or ``near`` exceeds MAX_NEAR).
         """
-        from controllers.kernels.ik_kernel import ik_near_rp
-
         out = _empty(6)
-        status = ik_near_rp(self._c, R, p, near, out)
+        status = _kernels().ik_near_rp(self._c, R, p, near, out)
         if status == 0:
             sol: list[float] = out.tolist()
             return sol
