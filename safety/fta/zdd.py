@@ -37,9 +37,9 @@ from safety.fta.zdd_table import (
     EMPTY,
     MAX_LIMIT,
     N_USED,
+    NO_ORDER,
     TERMINAL_VAR,
     Tables,
-    has_empty,
     mk,
 )
 
@@ -61,7 +61,8 @@ class Zdd:
         self.hi[:2] = 0
         self.lo[:2] = 0
         self.meta[N_USED] = 2
-        self.empty[:2] = (0, 1)
+        self.least[:2] = (NO_ORDER, 0)
+        self.most[:2] = (-1, 0)
         self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(8))
 
     def _alloc(self, cap: int) -> None:
@@ -74,7 +75,8 @@ class Zdd:
         self.key2: I64 = np.full(ccap, -1, dtype=np.int64)
         self.value: I32 = np.zeros(ccap, dtype=np.int32)
         self.meta: I64 = np.zeros(2, dtype=np.int64)
-        self.empty: NDArray[np.int8] = np.zeros(cap, dtype=np.int8)
+        self.least: I32 = np.empty(cap, dtype=np.int32)
+        self.most: I32 = np.empty(cap, dtype=np.int32)
 
     @property
     def tables(self) -> Tables:
@@ -88,11 +90,13 @@ class Zdd:
             self.key2,
             self.value,
             self.meta,
-            self.empty,
+            self.least,
+            self.most,
         )
 
     def _store(self, Z: Tables) -> None:
-        self.var, self.hi, self.lo, self.unique, self.key1, self.key2, self.value, _, self.empty = Z
+        self.var, self.hi, self.lo, self.unique, self.key1, self.key2, self.value = Z[:7]
+        self.least, self.most = Z[8], Z[9]
 
     def _run(self, op: int, f: int, g: int = 0, lim: int = 0, sub: I64 | None = None) -> int:
         params = sub if sub is not None else np.zeros(4, np.int64)
@@ -108,14 +112,15 @@ class Zdd:
     def var_set(self, v: int) -> int:
         """The family {{v}}."""
         if self.meta[N_USED] + 2 > len(self.var):
-            self.var, self.hi, self.lo, self.unique, self.empty = ops.grow(
-                self.var, self.hi, self.lo, self.empty, int(self.meta[N_USED])
+            grown = ops.grow(
+                self.var, self.hi, self.lo, self.least, self.most, int(self.meta[N_USED])
             )
+            self.var, self.hi, self.lo, self.unique, self.least, self.most = grown
         return int(mk(self.tables, v, BASE, EMPTY))
 
     def has_empty(self, f: int) -> bool:
         """Whether ∅ ∈ f."""
-        return bool(has_empty(self.tables, f))
+        return bool(self.least[f] == 0)
 
     def union(self, f: int, g: int) -> int:
         """F ∪ g."""
@@ -139,7 +144,7 @@ class Zdd:
 
     def min_order(self, f: int) -> int:
         """Smallest set size in f (``MAX_LIMIT`` for the empty family)."""
-        return self._run(ops.MIN_ORDER, f)
+        return int(min(self.least[f], MAX_LIMIT))
 
     def substitute(self, f: int, proxy: int, g: int, limit: int) -> int:
         """Replace the variable ``proxy`` in the sets of f by each set of g (order ≤ limit)."""

@@ -12,7 +12,7 @@ frames, so that neither Python's recursion limit nor the C stack bounds the dept
   ``ite(x, f1, f0)``: ``minsol(f0) ∪ x · without(minsol(f1), minsol(f0))``, with order bounds
   per BDD node that cut the recursion (:func:`safety.fta.zdd.order_bounds`);
 * ``product(f, g, L)``: {s ∪ t : s ∈ f, t ∈ g, |s ∪ t| ≤ L};
-* ``truncate(f, L)``, ``min_order(f)``;
+* ``truncate(f, L)``;
 * ``substitute(f, L)``: the sets of f with the proxy variable replaced by each set of g.
 
 A frame is ``(op, f, g, lim, stage, t, key)``: the operation, its operands, where it resumes
@@ -47,7 +47,6 @@ MINSOL = 3
 PRODUCT = 4
 SUBSTITUTE = 5
 TRUNCATE = 6
-MIN_ORDER = 7
 MINIMAL = 8
 _OP, _F, _G, _LIM, _STAGE, _T, _KEY = range(7)
 
@@ -62,8 +61,8 @@ def apply(
     ``P`` the proxy level, its family, that family's least order and a cache tag of
     ``substitute``.
     """
-    var, hi, lo, unique, key1, key2, value, meta, empty = Z
-    level, bhi, blo, empty_at, most, least_pos, least_neg, weight = B
+    var, hi, lo, unique, key1, key2, value, meta, least, most = Z
+    level, bhi, blo, empty_at, bmost, least_pos, least_neg, weight = B
     mkey = np.full(1 << 10 if op != MINSOL else 4 * _pow2(len(level)), -1, dtype=np.int64)
     mval = np.zeros(len(mkey), dtype=np.int32)
     mcount = 0
@@ -74,7 +73,7 @@ def apply(
     ret = EMPTY
     while b >= 0:
         if meta[N_USED] + 2 > len(var):  # room for the node this step may make
-            var, hi, lo, unique, empty = grow(var, hi, lo, empty, meta[N_USED])
+            var, hi, lo, unique, least, most = grow(var, hi, lo, least, most, meta[N_USED])
             key1, key2, value = regrow_cache(key1, key2, value, 2 * len(key1))
         o, f, g, lim, st = fr[b + _OP], fr[b + _F], fr[b + _G], fr[b + _LIM], fr[b + _STAGE]
         r = -1  # the frame's result, once known
@@ -99,13 +98,13 @@ def apply(
                         else:
                             fr[b + _STAGE], co, cf, cg = 3, UNION, hi[f], hi[g]
             elif st == 1:
-                r = make(var, hi, lo, unique, meta, empty, var[f], hi[f], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], hi[f], ret)
             elif st == 2:
-                r = make(var, hi, lo, unique, meta, empty, var[g], hi[g], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[g], hi[g], ret)
             elif st == 3:
                 fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 4, UNION, lo[f], lo[g]
             else:
-                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], fr[b + _T], ret)
             if st > 0 and r >= 0:
                 cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == WITHOUT:
@@ -113,12 +112,10 @@ def apply(
                 while var[g] < var[f]:  # g's variables before f's top are in none of its sets
                     g = lo[g]
                 fr[b + _G] = g
-                if g == EMPTY or f == EMPTY:
+                if least[g] > most[f]:  # g's sets are all longer than f's (or g is ∅)
                     r = f
-                elif empty[g]:
+                elif least[g] == 0 or f == g:  # ∅ ∈ g, or every set of f includes itself
                     r = EMPTY
-                elif f == BASE:
-                    r = BASE
                 else:
                     fr[b + _KEY] = cache_key(WITHOUT, f, 0)
                     r = cache_get(key1, key2, value, fr[b + _KEY], g)
@@ -134,7 +131,7 @@ def apply(
             elif st == 4:
                 fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 5, WITHOUT, lo[f], lo[g]
             else:  # 2, 5
-                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], fr[b + _T], ret)
                 cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == MINIMAL:
             if st == 0:
@@ -150,7 +147,7 @@ def apply(
             elif st == 2:
                 fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]
             else:
-                r = make(var, hi, lo, unique, meta, empty, var[f], ret, fr[b + _T])
+                r = make(var, hi, lo, unique, meta, least, most, var[f], ret, fr[b + _T])
                 cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
         elif o == MINSOL:
             node, c = f >> 1, f & 1
@@ -162,7 +159,7 @@ def apply(
                 elif (least_neg[node] if c else least_pos[node]) > lim:  # none short enough
                     r = EMPTY
                 else:
-                    lim = min(lim, most[node])
+                    lim = min(lim, bmost[node])
                     fr[b + _LIM] = lim
                     key = cache_key(MINSOL, f, lim)
                     fr[b + _KEY] = key
@@ -185,7 +182,7 @@ def apply(
             elif st == 2:
                 fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]
             else:
-                r = make(var, hi, lo, unique, meta, empty, level[node], ret, fr[b + _T])
+                r = make(var, hi, lo, unique, meta, least, most, level[node], ret, fr[b + _T])
             if st > 0 and r >= 0:  # the memo is exact: a lost entry would repeat a sub-BDD
                 if 2 * (mcount + 1) > len(mkey):
                     mkey, mval = regrow_memo(mkey, mval)
@@ -197,7 +194,7 @@ def apply(
                 mcount += 1
         elif o == PRODUCT:
             if st == 0:
-                if f == EMPTY or g == EMPTY or lim < 0:
+                if least[f] + least[g] > lim:  # every union is too long (or f, g is ∅)
                     r = EMPTY
                 elif f == BASE and g == BASE:
                     r = BASE
@@ -234,14 +231,14 @@ def apply(
             elif st == 7:
                 fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 6, PRODUCT, lo[f], g, lim
             else:  # 6
-                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], fr[b + _T], ret)
                 cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == TRUNCATE:
             if st == 0:
-                if f <= BASE:
+                if most[f] <= lim:
                     r = f
                 elif lim <= 0:
-                    r = BASE if empty[f] else EMPTY
+                    r = BASE if least[f] == 0 else EMPTY
                 else:
                     fr[b + _KEY] = cache_key(TRUNCATE, f, lim)
                     r = cache_get(key1, key2, value, fr[b + _KEY], 0)
@@ -250,23 +247,7 @@ def apply(
             elif st == 1:
                 fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 2, TRUNCATE, lo[f], lim
             else:
-                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
-                cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
-        elif o == MIN_ORDER:
-            if st == 0:
-                if f == EMPTY:
-                    r = MAX_LIMIT
-                elif f == BASE:
-                    r = 0
-                else:
-                    fr[b + _KEY] = cache_key(MIN_ORDER, f, 0)
-                    r = cache_get(key1, key2, value, fr[b + _KEY], 0)
-                    if r < 0:
-                        fr[b + _STAGE], co, cf = 1, MIN_ORDER, hi[f]
-            elif st == 1:
-                fr[b + _T], fr[b + _STAGE], co, cf = ret + 1, 2, MIN_ORDER, lo[f]
-            else:
-                r = min(fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], fr[b + _T], ret)
                 cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
         else:  # SUBSTITUTE
             if st == 0:
@@ -297,7 +278,7 @@ def apply(
             elif st == 5:
                 fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 6, SUBSTITUTE, lo[f], lim
             else:
-                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, least, most, var[f], fr[b + _T], ret)
                 cache_put(key1, key2, value, meta, fr[b + _KEY], gen, r)
         if co > 0:
             b += 7
@@ -308,7 +289,7 @@ def apply(
         elif r >= 0:
             ret = r
             b -= 7
-    return int(ret), (var, hi, lo, unique, key1, key2, value, meta, empty)
+    return int(ret), (var, hi, lo, unique, key1, key2, value, meta, least, most)
 
 
 @njit(cache=True)
@@ -320,12 +301,14 @@ def _pow2(n: int) -> int:
 
 
 @njit(cache=True)
-def grow(var: Any, hi: Any, lo: Any, empty: Any, n: int) -> tuple[Any, Any, Any, Any, Any]:
+def grow(
+    var: Any, hi: Any, lo: Any, least: Any, most: Any, n: int
+) -> tuple[Any, Any, Any, Any, Any, Any]:
     """The node arrays doubled (the first n nodes copied) and a unique table for them."""
     cap = 2 * len(var)
     nv, nh, nl = np.empty(cap, np.int32), np.empty(cap, np.int32), np.empty(cap, np.int32)
-    ne = np.zeros(cap, np.int8)
-    nv[:n], nh[:n], nl[:n], ne[:n] = var[:n], hi[:n], lo[:n], empty[:n]
+    na, nb = np.empty(cap, np.int32), np.empty(cap, np.int32)
+    nv[:n], nh[:n], nl[:n], na[:n], nb[:n] = var[:n], hi[:n], lo[:n], least[:n], most[:n]
     unique = np.full(2 * cap, -1, np.int32)
     mask = len(unique) - 1
     for a in range(2, n):
@@ -333,7 +316,7 @@ def grow(var: Any, hi: Any, lo: Any, empty: Any, n: int) -> tuple[Any, Any, Any,
         while unique[i] >= 0:
             i = (i + 1) & mask
         unique[i] = a
-    return nv, nh, nl, unique, ne
+    return nv, nh, nl, unique, na, nb
 
 
 @njit(cache=True)
@@ -365,7 +348,6 @@ def regrow_memo(mkey: Any, mval: Any) -> tuple[Any, Any]:
 __all__ = [
     "MINIMAL",
     "MINSOL",
-    "MIN_ORDER",
     "PRODUCT",
     "SUBSTITUTE",
     "TRUNCATE",

@@ -1,11 +1,13 @@
 """The node table and computed table of :class:`~safety.fta.zdd.Zdd` (compiled with numba).
 
 A ZDD's tables are one tuple of flat arrays, ``Z = (var, hi, lo, unique, key1, key2, value,
-meta, empty)``: the node arrays (``int32``), an open-addressing unique table of node ids (``int32``,
-−1 free, at most half full), a direct-mapped computed table (lossy, as CUDD's: a collision
-overwrites, an entry lost is recomputed), ``meta = [nodes used, full flag]`` and per node
-whether its family holds the empty set (``int8``). Node 0 is
-the empty family ∅, node 1 the unit family {∅}; their variable is :data:`TERMINAL_VAR`.
+meta, least, most)``: the node arrays (``int32``), an open-addressing unique table of node ids
+(``int32``, −1 free, at most half full), a direct-mapped computed table (lossy, as CUDD's: a
+collision overwrites, an entry lost is recomputed), ``meta = [nodes used, full flag]`` and per
+node the least and the largest order of its sets (``int32``; ∅ has :data:`NO_ORDER` and −1), which
+settle many operations without a recursion: no set of f includes a set of g when
+``least[g] > most[f]``. Node 0 is the empty family ∅, node 1 the unit family {∅}; their variable
+is :data:`TERMINAL_VAR`.
 
 A table never grows inside compiled code: when the node arrays are full, :func:`mk` raises
 the full flag and returns ∅, nothing more is cached, and the caller grows the arrays and runs
@@ -24,6 +26,8 @@ BASE = 1
 TERMINAL_VAR = 1 << 30
 #: Order limits are stored in 20 bits of a cache key.
 MAX_LIMIT = (1 << 20) - 1
+#: The least order of the empty family (above every order limit).
+NO_ORDER = 1 << 29
 #: Indices into ``meta``, and the values of its full flag.
 N_USED, FULL = 0, 1
 NODES_FULL, MEMO_FULL = 1, 2
@@ -42,7 +46,16 @@ def mix(a: int, b: int) -> int:
 
 @njit(cache=True, inline="always")
 def make(
-    var: Any, hi: Any, lo_: Any, unique: Any, meta: Any, empty: Any, v: int, h: int, low: int
+    var: Any,
+    hi: Any,
+    lo_: Any,
+    unique: Any,
+    meta: Any,
+    least: Any,
+    most: Any,
+    v: int,
+    h: int,
+    low: int,
 ) -> int:
     """The node (v, h, low), zero-suppressed and unique (the arrays of ``Z`` one by one)."""
     if h == EMPTY:
@@ -63,7 +76,8 @@ def make(
         meta[FULL] = NODES_FULL
         return EMPTY
     var[n], hi[n], lo_[n] = v, h, low
-    empty[n] = empty[low]
+    least[n] = min(least[low], least[h] + 1)
+    most[n] = max(most[low], most[h] + 1)
     unique[i] = n
     meta[N_USED] = n + 1
     return int(n)
@@ -72,7 +86,7 @@ def make(
 @njit(cache=True)
 def mk(Z: Tables, v: int, h: int, lo: int) -> int:
     """The node (v, h, lo), zero-suppressed and unique."""
-    return make(Z[0], Z[1], Z[2], Z[3], Z[7], Z[8], v, h, lo)
+    return make(Z[0], Z[1], Z[2], Z[3], Z[7], Z[8], Z[9], v, h, lo)
 
 
 @njit(cache=True)
@@ -98,22 +112,16 @@ def cache_put(key1: Any, key2: Any, value: Any, meta: Any, k1: int, k2: int, r: 
         key1[i], key2[i], value[i] = k1, k2, r
 
 
-@njit(cache=True)
-def has_empty(Z: Tables, f: int) -> bool:
-    """Whether ∅ ∈ f (the else-chain ends in the unit family)."""
-    return bool(Z[8][f])
-
-
 __all__ = [
     "BASE",
     "EMPTY",
     "MAX_LIMIT",
+    "NO_ORDER",
     "TERMINAL_VAR",
     "Tables",
     "cache_get",
     "cache_key",
     "cache_put",
-    "has_empty",
     "make",
     "mk",
 ]
