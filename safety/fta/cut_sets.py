@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 
 from safety.fta.errors import AnalysisError
 from safety.fta.zdd import Zdd
-from safety.fta.zdd_table import BASE, EMPTY, Tables
+from safety.fta.zdd_table import BASE, EMPTY, HI, LO, VAR, Tables
 
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
@@ -45,7 +45,7 @@ COUNT_LIMIT = 2.0**62
 
 @njit(cache=True)
 def _reach(Z: Tables, root: int) -> NDArray[np.bool_]:
-    hi, lo = Z[1], Z[2]
+    hi, lo = Z[0][:, HI], Z[0][:, LO]
     seen = np.zeros(max(root, BASE) + 1, dtype=np.bool_)
     seen[root] = True
     for a in range(root, BASE, -1):
@@ -59,7 +59,7 @@ def _reach(Z: Tables, root: int) -> NDArray[np.bool_]:
 def max_order(Z: Tables, root: int) -> int:
     """The largest set size in the family (−1 for the empty family)."""
     seen = _reach(Z, root)
-    hi, lo = Z[1], Z[2]
+    hi, lo = Z[0][:, HI], Z[0][:, LO]
     m = np.full(len(seen), -1, dtype=np.int64)
     m[BASE] = 0
     for a in range(BASE + 1, len(seen)):
@@ -73,7 +73,7 @@ def max_order(Z: Tables, root: int) -> int:
 def count_by_order(Z: Tables, root: int, width: int) -> tuple[I64, float]:
     """Sets of each order 0..width−1, and their total as a float (to detect overflow)."""
     seen = _reach(Z, root)
-    hi, lo = Z[1], Z[2]
+    hi, lo = Z[0][:, HI], Z[0][:, LO]
     n = len(seen)
     slot = np.full(n, -1, dtype=np.int64)
     k = 0
@@ -100,7 +100,7 @@ def count_by_order(Z: Tables, root: int, width: int) -> tuple[I64, float]:
 def weighted_sum(Z: Tables, root: int, p: F64) -> float:
     """Σ over the sets of Π p[v] (the rare-event sum, uncapped)."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0], Z[1], Z[2]
+    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
     w = np.zeros(len(seen))
     w[BASE] = 1.0
     for a in range(BASE + 1, len(seen)):
@@ -113,7 +113,7 @@ def weighted_sum(Z: Tables, root: int, p: F64) -> float:
 def best_below(Z: Tables, root: int, p: F64) -> F64:
     """Per node: the largest product of p over its sets (−1 for the empty family)."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0], Z[1], Z[2]
+    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
     q = np.full(len(seen), -1.0)
     q[BASE] = 1.0
     for a in range(BASE + 1, len(seen)):
@@ -127,7 +127,7 @@ def best_below(Z: Tables, root: int, p: F64) -> F64:
 def occurrences(Z: Tables, root: int, p: F64, nlev: int) -> tuple[I64, F64]:
     """Per level: sets containing it, and Σ over those sets of the product of the others' p."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0], Z[1], Z[2]
+    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
     n = len(seen)
     cnt = np.zeros(n, dtype=np.int64)
     w = np.zeros(n)
@@ -174,7 +174,7 @@ def scan(
         level of the others' product, then — when ``out`` is not empty — the levels of the
         sets visited back to back in ``out`` with the end offset of each set, and their P).
     """
-    var, hi, lo = Z[0], Z[1], Z[2]
+    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
     by_order = np.zeros(width, dtype=np.int64)
     occ = np.zeros(nlev, dtype=np.int64)
     on = np.zeros(nlev)

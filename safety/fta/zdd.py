@@ -35,12 +35,18 @@ from safety.fta import zdd_ops as ops
 from safety.fta.zdd_table import (
     BASE,
     EMPTY,
+    HI,
+    LO,
     MAX_LIMIT,
     N_USED,
-    NO_ORDER,
+    ORD,
+    ORDER_CAP,
     TERMINAL_VAR,
+    VAR,
     Tables,
+    least,
     mk,
+    pack_orders,
 )
 
 I32 = NDArray[np.int32]
@@ -48,55 +54,49 @@ I64 = NDArray[np.int64]
 
 
 class Zdd:
-    """A ZDD manager: the node arrays, the unique table and the computed table.
+    """A ZDD manager: the node table, the unique table and the computed table.
 
     Args:
-        capacity: Initial number of nodes (the arrays double when full).
+        capacity: Initial number of nodes (the tables double when full).
     """
 
     def __init__(self, capacity: int = 1 << 16) -> None:
         self._gen = 0
-        self._alloc(max(4, capacity))
-        self.var[:2] = TERMINAL_VAR
-        self.hi[:2] = 0
-        self.lo[:2] = 0
+        cap = max(4, capacity)
+        self.node: I32 = np.empty((cap, 4), dtype=np.int32)
+        self.unique: I32 = np.full(2 * cap, -1, dtype=np.int32)
+        self.cache: I64 = np.full((1 << max(16, (cap - 1).bit_length()), 2), -1, dtype=np.int64)
+        self.meta: I64 = np.zeros(2, dtype=np.int64)
+        self.node[:2, VAR] = TERMINAL_VAR
+        self.node[:2, HI] = 0
+        self.node[:2, LO] = 0
+        self.node[EMPTY, ORD] = pack_orders(ORDER_CAP, -1)
+        self.node[BASE, ORD] = pack_orders(0, 0)
         self.meta[N_USED] = 2
-        self.least[:2] = (NO_ORDER, 0)
-        self.most[:2] = (-1, 0)
         self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(8))
 
-    def _alloc(self, cap: int) -> None:
-        self.var: I32 = np.empty(cap, dtype=np.int32)
-        self.hi: I32 = np.empty(cap, dtype=np.int32)
-        self.lo: I32 = np.empty(cap, dtype=np.int32)
-        self.unique: I32 = np.full(2 * cap, -1, dtype=np.int32)
-        ccap = 1 << max(16, (cap - 1).bit_length())
-        self.key1: I64 = np.full(ccap, -1, dtype=np.int64)
-        self.key2: I64 = np.full(ccap, -1, dtype=np.int64)
-        self.value: I32 = np.zeros(ccap, dtype=np.int32)
-        self.meta: I64 = np.zeros(2, dtype=np.int64)
-        self.least: I32 = np.empty(cap, dtype=np.int32)
-        self.most: I32 = np.empty(cap, dtype=np.int32)
+    @property
+    def var(self) -> I32:
+        """Per node: its variable (a view of the node table)."""
+        return self.node[:, VAR]
+
+    @property
+    def hi(self) -> I32:
+        """Per node: its then-child."""
+        return self.node[:, HI]
+
+    @property
+    def lo(self) -> I32:
+        """Per node: its else-child."""
+        return self.node[:, LO]
 
     @property
     def tables(self) -> Tables:
         """The arrays the kernels take (:mod:`~safety.fta.zdd_table`)."""
-        return (
-            self.var,
-            self.hi,
-            self.lo,
-            self.unique,
-            self.key1,
-            self.key2,
-            self.value,
-            self.meta,
-            self.least,
-            self.most,
-        )
+        return (self.node, self.unique, self.cache, self.meta)
 
     def _store(self, Z: Tables) -> None:
-        self.var, self.hi, self.lo, self.unique, self.key1, self.key2, self.value = Z[:7]
-        self.least, self.most = Z[8], Z[9]
+        self.node, self.unique, self.cache, _ = Z
 
     def _run(self, op: int, f: int, g: int = 0, lim: int = 0, sub: I64 | None = None) -> int:
         params = sub if sub is not None else np.zeros(4, np.int64)
@@ -111,16 +111,13 @@ class Zdd:
 
     def var_set(self, v: int) -> int:
         """The family {{v}}."""
-        if self.meta[N_USED] + 2 > len(self.var):
-            grown = ops.grow(
-                self.var, self.hi, self.lo, self.least, self.most, int(self.meta[N_USED])
-            )
-            self.var, self.hi, self.lo, self.unique, self.least, self.most = grown
+        if self.meta[N_USED] + 2 > len(self.node):
+            self.node, self.unique = ops.grow(self.node, int(self.meta[N_USED]))
         return int(mk(self.tables, v, BASE, EMPTY))
 
     def has_empty(self, f: int) -> bool:
         """Whether ∅ ∈ f."""
-        return bool(self.least[f] == 0)
+        return bool(least(self.node, f) == 0)
 
     def union(self, f: int, g: int) -> int:
         """F ∪ g."""
@@ -144,7 +141,7 @@ class Zdd:
 
     def min_order(self, f: int) -> int:
         """Smallest set size in f (``MAX_LIMIT`` for the empty family)."""
-        return int(min(self.least[f], MAX_LIMIT))
+        return MAX_LIMIT if f == EMPTY else int(least(self.node, f))
 
     def substitute(self, f: int, proxy: int, g: int, limit: int) -> int:
         """Replace the variable ``proxy`` in the sets of f by each set of g (order ≤ limit)."""
