@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -245,7 +246,7 @@ class Summary:
         dropped: Sets below the cutoff (not counted).
         rare_event: Σ P over the sets counted (uncapped), or ``None`` without probabilities.
         log_mcub_complement: log Π (1 − P) over the sets counted.
-        listed: The sets listed: (levels, P), most probable first.
+        listed: The sets listed: (labels of their levels, P), most probable first.
         occurrence: Per level, the sets counted that hold it.
         others: Per level, Σ over those sets of the product of their other events' P.
     """
@@ -255,14 +256,20 @@ class Summary:
     dropped: int
     rare_event: float
     log_mcub_complement: float
-    listed: tuple[tuple[tuple[int, ...], float], ...]
+    listed: tuple[tuple[tuple[str, ...], float], ...]
     occurrence: I64
     others: F64
 
 
-def summarise(zdd: Zdd, root: int, p: F64, nlev: int, cutoff: float, listed: int) -> Summary:
-    """Count, sum and list the sets of ``root`` (all of them when ``listed`` is 0)."""
+def summarise(
+    zdd: Zdd, root: int, p: F64, names: Sequence[str], cutoff: float, listed: int
+) -> Summary:
+    """Count, sum and list the sets of ``root`` (all of them when ``listed`` is 0).
+
+    ``names`` labels each level (variable); the listed sets hold those labels.
+    """
     Z = zdd.tables
+    nlev = len(names)
     width = max_order(Z, root) + 1
     if width <= 0:
         return Summary(0, (), 0, 0.0, 0.0, (), np.zeros(nlev, np.int64), np.zeros(nlev))
@@ -277,17 +284,10 @@ def summarise(zdd: Zdd, root: int, p: F64, nlev: int, cutoff: float, listed: int
             Z, root, p, best, cutoff, nlev, width, out if listed == 0 else out[:0], 0
         )
         kept = int(by.sum())
-        shown: tuple[tuple[tuple[int, ...], float], ...] = ()
         if listed == 0:
-            starts = np.concatenate(([0], ends))[:-1]
-            sets = [
-                (tuple(out[s:e].tolist()), float(q))
-                for s, e, q in zip(starts, ends, qs, strict=True)
-            ]
-            sets.sort(key=lambda t: (-t[1], len(t[0]), t[0]))
-            shown = tuple(sets)
+            shown = _label_sorted(out, ends, qs, width, names)
         else:
-            shown = top_sets(zdd, root, p, best, listed, cutoff)
+            shown = _label(top_sets(zdd, root, p, best, listed, cutoff), names)
         return Summary(
             kept, tuple(by.tolist()), int(counts.sum()) - kept, re_sum, log_keep, shown, occ, on
         )
@@ -298,10 +298,37 @@ def summarise(zdd: Zdd, root: int, p: F64, nlev: int, cutoff: float, listed: int
         0,
         weighted_sum(Z, root, p),
         _log_mcub_complement(zdd, root, p, best, nlev),
-        top_sets(zdd, root, p, best, listed, 0.0),
+        _label(top_sets(zdd, root, p, best, listed, 0.0), names),
         occ,
         on,
     )
+
+
+Listed = tuple[tuple[tuple[str, ...], float], ...]
+
+
+def _label(sets: tuple[tuple[tuple[int, ...], float], ...], names: Sequence[str]) -> Listed:
+    return tuple((tuple(names[v] for v in s), q) for s, q in sets)
+
+
+def _label_sorted(flat: I64, ends: I64, qs: F64, width: int, names: Sequence[str]) -> Listed:
+    """The sets stored back to back in ``flat`` (set i ends at ``ends[i]``), labelled.
+
+    They are sorted most probable first, then by order and levels, by one numpy sort.
+    """
+    n = len(ends)
+    starts = np.zeros(n, dtype=np.int64)
+    starts[1:] = ends[:-1]
+    lens = ends - starts
+    # the levels of each set as a row (padded): among sets of one order, lexicographic order
+    rows = np.full((n, max(width, 1)), -1, dtype=np.int64)
+    row_of = np.repeat(np.arange(n), lens)
+    rows[row_of, np.arange(len(row_of)) - starts[row_of]] = flat[: len(row_of)]
+    keys = [rows[:, j] for j in range(rows.shape[1] - 1, -1, -1)]
+    order = np.lexsort([*keys, lens, -qs])
+    label = np.asarray(names, dtype=object)[flat[: len(row_of)]].tolist()
+    pieces = map(label.__getitem__, map(slice, starts[order].tolist(), ends[order].tolist()))
+    return tuple(zip(map(tuple, pieces), qs[order].tolist(), strict=True))
 
 
 def _log_mcub_complement(zdd: Zdd, root: int, p: F64, best: F64, nlev: int) -> float:

@@ -73,7 +73,7 @@ class Zdd:
         self.node[EMPTY, ORD] = pack_orders(ORDER_CAP, -1)
         self.node[BASE, ORD] = pack_orders(0, 0)
         self.meta[N_USED] = 2
-        self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(8))
+        self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(9))
 
     @property
     def var(self) -> I32:
@@ -156,11 +156,11 @@ class Zdd:
         lay = layers(bdd)
         w = np.asarray(weight, dtype=np.int64)
         most, pos, neg = order_bounds(lay, w)
+        lim = min(limit, MAX_LIMIT)
+        top = limit_bounds(lay, w, most, pos, neg, bdd.root, lim)
         empty_at = np.asarray(bdd.empty_at, dtype=np.int64)
-        B = (lay.level, lay.hi, lay.lo, empty_at, most, pos, neg, w)
-        r, Z = ops.apply(
-            self.tables, B, np.zeros(4, np.int64), ops.MINSOL, bdd.root, 0, min(limit, MAX_LIMIT)
-        )
+        B = (lay.level, lay.hi, lay.lo, empty_at, most, pos, neg, w, top)
+        r, Z = ops.apply(self.tables, B, np.zeros(4, np.int64), ops.MINSOL, bdd.root, 0, lim)
         self._store(Z)
         return int(r)
 
@@ -189,4 +189,26 @@ def order_bounds(lay: Any, w: I64) -> tuple[I64, I64, I64]:
     return most, pos, neg
 
 
-__all__ = ["BASE", "EMPTY", "MAX_LIMIT", "Zdd", "order_bounds"]
+def limit_bounds(lay: Any, w: I64, most: I64, pos: I64, neg: I64, root: int, limit: int) -> I64:
+    """Per BDD edge, the largest order limit ``minsol`` is asked for it (−1: never).
+
+    A top-down pass over the levels with numpy that follows the recursion's own cuts. The
+    engine computes each edge once, at this limit, and gets any smaller limit by truncating
+    that family: the minimal solutions of order ≤ l are those of order ≤ L that are ≤ l.
+    """
+    top = np.full(2 * len(lay.level), -1, dtype=np.int64)
+    top[root] = limit
+    for grp in reversed(lay.groups):
+        wl = w[lay.level[grp]]
+        for c, least_c in ((0, pos), (1, neg)):
+            e = 2 * grp + c
+            lim = np.minimum(top[e], most[grp])
+            live = (lim > 0) & (least_c[grp] <= lim)
+            top[e[live]] = lim[live]
+            np.maximum.at(top, lay.lo[grp][live] ^ c, lim[live])
+            hi = live & (wl <= lim)
+            np.maximum.at(top, lay.hi[grp][hi] ^ c, (lim - wl)[hi])
+    return top
+
+
+__all__ = ["BASE", "EMPTY", "MAX_LIMIT", "Zdd", "limit_bounds", "order_bounds"]

@@ -62,12 +62,13 @@ def apply(
 ) -> tuple[int, Tables]:
     """Run one operation; return its result and the tables (new arrays if they grew).
 
-    ``B`` is the BDD of ``minsol`` (level, then, else, value on ∅, order bounds, weights),
+    ``B`` is the BDD of ``minsol`` (level, then, else, value on ∅, order bounds, weights,
+    the largest limit per edge),
     ``P`` the proxy level, its family, that family's least order and a cache tag of
     ``substitute``.
     """
     node, unique, cache, meta = Z
-    level, bhi, blo, empty_at, bmost, least_pos, least_neg, weight = B
+    level, bhi, blo, empty_at, bmost, least_pos, least_neg, weight, ltop = B
     mkey = np.full(1 << 10 if op != MINSOL else 4 * _pow2(len(level)), -1, dtype=np.int64)
     mval = np.zeros(len(mkey), dtype=np.int32)
     mcount = 0
@@ -175,8 +176,14 @@ def apply(
                             r = mval[i]
                             break
                         i = (i + 1) & mask
-                    if r < 0:
+                    if r < 0 and lim < ltop[f]:  # truncate the family of the largest limit
+                        fr[b + _STAGE], co, cf, cl = 4, MINSOL, f, ltop[f]
+                    elif r < 0:
                         fr[b + _STAGE], co, cf, cl = 1, MINSOL, blo[u] ^ c, lim
+            elif st == 4:
+                fr[b + _STAGE], co, cf, cl = 5, TRUNCATE, ret, lim
+            elif st == 5:
+                r = ret
             elif st == 1:
                 fr[b + _T] = ret
                 w = weight[level[u]]
