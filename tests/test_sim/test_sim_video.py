@@ -187,3 +187,23 @@ def test_video_usage_errors_are_one_line(
     assert main(["simulate", "--scheme", "modified-hybrid", *extra]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and needle in err, err
+
+
+def test_the_report_embeds_the_still_of_each_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import base64
+
+    from safety.report.document import Image
+    from safety.report.sections_sim import simulation_section
+
+    argv = ["simulate", "--scheme", "modified-hybrid", "--duration", "0.2", "--json"]
+    assert main([*argv, "--out", str(tmp_path), "--still"]) == 0
+    captured = capsys.readouterr()
+    if "video and still skipped" in captured.err:
+        pytest.skip(captured.err.strip())
+    still = tmp_path / "modified-hybrid" / "still.png"
+    assert f'"still": "{still}"' in captured.out
+    images = [b for b in simulation_section(tmp_path).blocks if isinstance(b, Image)]
+    (embedded,) = [b for b in images if b.caption == "modified-hybrid: still"]
+    assert base64.b64decode(embedded.data_uri.split(",", 1)[1]) == still.read_bytes()
