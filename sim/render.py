@@ -123,7 +123,8 @@ class FrameRenderer:
         self._tip_radius = plant.config.tip_radius
         model.vis.headlight.ambient[:] = HEADLIGHT_AMBIENT
         ids = mujoco.mj_name2id
-        self._wall_adr = int(model.jnt_qposadr[ids(model, mujoco.mjtObj.mjOBJ_JOINT, "wall_slide")])
+        slide = ids(model, mujoco.mjtObj.mjOBJ_JOINT, "wall_slide")  # -1: a model without one
+        self._wall_adr = int(model.jnt_qposadr[slide]) if slide >= 0 else None
         room = _PATH_POINTS + _TRAIL_POINTS + 16  # the lines and the arrow drawn into the scene
         self._scene = mujoco.MjvScene(model, maxgeom=model.ngeom + room)
         self._option = mujoco.MjvOption()
@@ -141,7 +142,9 @@ class FrameRenderer:
         self._pixels = np.zeros((height, width, 3), dtype=np.uint8)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-        model.geom_rgba[ids(model, mujoco.mjtObj.mjOBJ_GEOM, "wall"), 3] = WALL_ALPHA
+        wall = ids(model, mujoco.mjtObj.mjOBJ_GEOM, "wall")
+        if wall >= 0:
+            model.geom_rgba[wall, 3] = WALL_ALPHA
 
     def aim(self, trace: Trace) -> None:
         """Point the camera at the run's reference path, from the robot's side of the wall."""
@@ -167,7 +170,8 @@ class FrameRenderer:
         m, d = self._model, self._data
         d.qpos[:6] = trace.q[row]
         force = trace.wrench_true[row, :3]
-        d.qpos[self._wall_adr] = max(0.0, -float(force[0])) / self._k_env  # mount deflection
+        if self._wall_adr is not None:  # the mount's deflection along its slide (base x)
+            d.qpos[self._wall_adr] = max(0.0, -float(force[0])) / self._k_env
         mujoco.mj_kinematics(m, d)
         scene = self._scene
         mujoco.mjv_updateScene(
