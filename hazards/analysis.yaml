@@ -74,6 +74,8 @@ monitors:
 - ik_jump
 - watchdog
 - workspace
+- stop_input
+- reduced_speed
 fault_kinds:
 - force_dropout
 - force_freeze
@@ -94,6 +96,8 @@ fault_kinds:
 - wall_removed
 - obstacle
 - payload
+- stop_demand
+- presence
 sources:
 - IEC 61882:2016 (HAZOP guidewords, Tables 1-2)
 - IEC 60812:2018 (FMEA worksheet)

@@ -35,6 +35,7 @@ from monitors.force import (
     ForceRateMonitor,
 )
 from monitors.guard import GuardedController, events_to_json, guard
+from monitors.inputs import CellInputs
 from monitors.limits import (
     JointLimitsConfig,
     JointLimitsMonitor,
@@ -44,6 +45,7 @@ from monitors.limits import (
 from monitors.observation import Observation, ObservationBuilder
 from monitors.presets import REDUCED_TCP_SPEED, body_region_force
 from monitors.reactions import GuardConfig
+from monitors.reduced_speed import ReducedSpeedMonitor
 from monitors.sensor import SensorSanityConfig, SensorSanityMonitor
 from monitors.singularity import (
     IkJumpConfig,
@@ -58,6 +60,7 @@ from monitors.speed import (
     PointSpeedConfig,
     TcpSpeedMonitor,
 )
+from monitors.stop_input import StopInputConfig, StopInputMonitor
 from monitors.verdict import Event, Reaction, SafeState, Verdict
 from monitors.watchdog import WatchdogConfig, WatchdogMonitor
 from monitors.workspace import WorkspaceConfig, WorkspaceMonitor
@@ -69,7 +72,8 @@ SAFETY_FUNCTIONS: dict[str, str] = {
         FiniteValuesMonitor, ContactForceMonitor, ForceRateMonitor, CartesianErrorMonitor,
         JointErrorMonitor, JointSpeedMonitor, TcpSpeedMonitor, ElbowSpeedMonitor,
         JointLimitsMonitor, TorqueLimitMonitor, SensorSanityMonitor, SingularityMonitor,
-        IkJumpMonitor, WatchdogMonitor, WorkspaceMonitor,
+        IkJumpMonitor, WatchdogMonitor, WorkspaceMonitor, StopInputMonitor,
+        ReducedSpeedMonitor,
     )
 }  # fmt: skip
 
@@ -78,6 +82,7 @@ __all__ = [
     "SAFETY_FUNCTIONS",
     "CartesianErrorConfig",
     "CartesianErrorMonitor",
+    "CellInputs",
     "ContactForceConfig",
     "ContactForceMonitor",
     "ContactNotPermitted",
@@ -111,11 +116,14 @@ __all__ = [
     "ObservationBuilder",
     "PointSpeedConfig",
     "Reaction",
+    "ReducedSpeedMonitor",
     "SafeState",
     "SensorSanityConfig",
     "SensorSanityMonitor",
     "SingularityConfig",
     "SingularityMonitor",
+    "StopInputConfig",
+    "StopInputMonitor",
     "TcpSpeedMonitor",
     "TorqueLimitConfig",
     "TorqueLimitMonitor",

@@ -33,6 +33,10 @@ singularity        |sin q5| ≥ sin 5° and |det J| ≥ 1e-4 m³ for every arm; 
 ik_jump            0.05 rad per cycle (a branch flip jumps ≈ π); stop 2
 watchdog           20 consecutive missed cycles (Franka FCI); stop 0
 workspace          box x, y ∈ [−1, 1] m, z ∈ [0, 1.6] m, tolerance 40 mm (UR planes); stop 1
+stop_input         the cell's protective-stop input (``CellInputs.stop_demand``); stop 1,
+                   latched by the guard until an explicit reset
+reduced_speed      while the cell's presence input is on (``CellInputs.presence``): TCP speed
+                   250 mm/s (ISO 10218-1 reduced speed), no tolerance band; stop 0
 =================  ==========================================================================
 """
 
@@ -43,12 +47,14 @@ from monitors.base import Monitor
 from monitors.error_bounds import CartesianErrorMonitor, JointErrorMonitor
 from monitors.finite import FiniteValuesMonitor
 from monitors.force import ContactForceConfig, ContactForceMonitor, ForceRateMonitor
+from monitors.inputs import CellInputs
 from monitors.limits import (
     JointLimitsConfig,
     JointLimitsMonitor,
     TorqueLimitConfig,
     TorqueLimitMonitor,
 )
+from monitors.reduced_speed import ReducedSpeedMonitor
 from monitors.sensor import SensorSanityMonitor
 from monitors.singularity import IkJumpMonitor, SingularityConfig, SingularityMonitor
 from monitors.speed import (
@@ -58,6 +64,7 @@ from monitors.speed import (
     PointSpeedConfig,
     TcpSpeedMonitor,
 )
+from monitors.stop_input import StopInputMonitor
 from monitors.watchdog import WatchdogMonitor
 from monitors.workspace import WorkspaceConfig, WorkspaceMonitor
 
@@ -68,6 +75,7 @@ def default_monitors(
     contact_force: ContactForceConfig | None = None,
     tcp_speed: PointSpeedConfig | None = None,
     workspace: WorkspaceConfig | None = None,
+    inputs: CellInputs | None = None,
 ) -> list[Monitor]:
     """The default set, one monitor per safety function of the contract table.
 
@@ -78,6 +86,8 @@ def default_monitors(
             ``ContactForceConfig.for_body_region("hand_fingers")``).
         tcp_speed: Override the TCP speed limit (e.g. ``PointSpeedConfig.reduced()``).
         workspace: Override the keep-in region.
+        inputs: The cell's input register the stop-input and reduced-speed monitors read
+            (default: a register of their own with both inputs off, so they pass).
 
     Returns:
         The monitors, finite-value check first.
@@ -85,6 +95,7 @@ def default_monitors(
     lim = robot.limits
     lower = tuple(float(v) for v in lim.lower)
     upper = tuple(float(v) for v in lim.upper)
+    cell = inputs if inputs is not None else CellInputs()
     return [
         FiniteValuesMonitor(),
         ContactForceMonitor(contact_force),
@@ -101,6 +112,8 @@ def default_monitors(
         IkJumpMonitor(),
         WatchdogMonitor(),
         WorkspaceMonitor(workspace),
+        StopInputMonitor(cell),
+        ReducedSpeedMonitor(cell),
     ]
 
 

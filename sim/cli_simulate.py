@@ -126,6 +126,7 @@ def run_scheme(
     seed: int = 0,
     figures: bool = True,
     robot: Any = "puma560",
+    presence: bool = False,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -140,6 +141,9 @@ def run_scheme(
         figures: Whether to write the PNG figures.
         robot: A built-in arm's name or a :class:`controllers.Robot`; the plant, the task's
             site and the controller's model are this arm.
+        presence: The cell's presence input is on for the whole run (a person may be in the
+            working area): with the guard, the TCP speed is limited to the ISO 10218-1
+            reduced speed, 250 mm/s (SF-REDUCED-SPEED).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -158,13 +162,14 @@ def run_scheme(
 
         hooks = FaultSet([parse_fault_spec(f) for f in faults], seed=seed)
     guarded: Any = None
+    plant.inputs.presence = presence
     if use_guard:
         from monitors import guard
         from sim.guarding import guard_monitors
 
         guarded = guard(
             controller,
-            guard_monitors(plant.robot),
+            guard_monitors(plant.robot, inputs=plant.inputs),
             kinematics=plant.robot,
             control_period=plant.control_period,
         )
@@ -178,6 +183,8 @@ def run_scheme(
         metrics["faults"] = list(faults)
     if settings:
         metrics["settings"] = dict(settings)
+    if presence:
+        metrics["presence"] = True
     if plant.robot.name != "puma560":
         metrics["robot"] = plant.robot.name
     if guarded is not None:
@@ -264,6 +271,7 @@ def handle(args: argparse.Namespace) -> int:
             use_guard=args.guard,
             seed=args.seed,
             robot=robot,
+            presence=args.presence,
         )
         results.append(m)
         if not args.json:
@@ -307,6 +315,12 @@ def register(subparsers: Any) -> None:
         "--guard", action="store_true", help="wrap the controller in the default safety monitors"
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the fault set (default 0)")
+    p.add_argument(
+        "--presence",
+        action="store_true",
+        help="the cell's presence input is on (a person may be in the working area): with "
+        "--guard the TCP speed is limited to 250 mm/s (ISO 10218-1 reduced speed)",
+    )
     add_robot_argument(p)
     add_set_argument(
         p, "scheme configuration override, e.g. ki=0.002 or pd_omega_n=40 (repeatable)"

@@ -14,6 +14,7 @@ from __future__ import annotations
 from controllers.robot.interface import Robot
 from monitors import default_monitors
 from monitors.base import Monitor
+from monitors.inputs import CellInputs
 from monitors.sensor import SensorSanityConfig, SensorSanityMonitor
 from monitors.workspace import WorkspaceConfig
 from sim.workspace import shoulder_and_reach
@@ -22,22 +23,23 @@ from sim.workspace import shoulder_and_reach
 BOX_MARGIN = 0.1
 
 
-def guard_monitors(robot: Robot) -> list[Monitor]:
+def guard_monitors(robot: Robot, inputs: CellInputs | None = None) -> list[Monitor]:
     """The default monitor set for ``robot`` in its cell.
 
     The Puma family: :func:`monitors.default_monitors` as it is. Any other arm: the same set
     with the workspace box and the sensor's residual lever arm from the arm's reach (see the
-    module docstring).
+    module docstring). ``inputs`` is the cell's input register the stop-input and
+    reduced-speed monitors read (the plant's :attr:`sim.plant.Plant.inputs` in simulation).
     """
     if robot.family == "puma":
-        return default_monitors(robot)
+        return default_monitors(robot, inputs=inputs)
     (sx, sy, sz), reach = shoulder_and_reach(robot)
     r = reach + BOX_MARGIN
     box = WorkspaceConfig(lower=(sx - r, sy - r, 0.0), upper=(sx + r, sy + r, sz + r))
     sensor = SensorSanityMonitor(SensorSanityConfig(residual_reach=reach))
     return [
         sensor if isinstance(m, SensorSanityMonitor) else m
-        for m in default_monitors(robot, workspace=box)
+        for m in default_monitors(robot, workspace=box, inputs=inputs)
     ]
 
 

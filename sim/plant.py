@@ -32,6 +32,7 @@ from numpy.typing import ArrayLike
 from controllers import Puma560
 from controllers.robot.interface import Robot
 from controllers.types import FloatArray, RobotState, Wrench
+from monitors.inputs import CellInputs
 from sim.errors import ConfigError
 from sim.plant_actuators import PlantActuators
 from sim.plant_model import (
@@ -118,6 +119,9 @@ class Plant(PlantActuators):
             "geom_solref": m.geom_solref.copy(),
         }
         self.wall_x: float | None = cfg.wall_x
+        #: The cell's safety inputs (stop demand, presence) the guard's monitors read; cleared
+        #: by reset(), set by the run (``--presence``) and by the cell's faults.
+        self.inputs = CellInputs()
         self.reset(np.zeros(6))
 
     # -- time and state ---------------------------------------------------------------------
@@ -132,7 +136,7 @@ class Plant(PlantActuators):
         return self.config.control_period
 
     def reset(self, q0: ArrayLike, dq0: ArrayLike | None = None) -> None:
-        """Restore the nominal model (wall, no obstacle, no payload, brakes off) and set the state.
+        """Restore the nominal model (wall, no obstacle, no payload, brakes off, cell inputs off).
 
         Args:
             q0: Joint positions, shape (6,) [rad].
@@ -152,6 +156,7 @@ class Plant(PlantActuators):
         mujoco.mj_resetData(m, d)
         self.wall_x = self.config.wall_x
         self.set_wall(self.wall_x)
+        self.inputs.clear()
         d.qpos[:6] = q
         d.qvel[:6] = dq
         mujoco.mj_forward(m, d)

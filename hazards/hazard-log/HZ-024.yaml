@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: HZ-024
-revision: 1
+revision: 2
 status: proposed
 active: true
 title: Unexpected start-up or restart after a stop
@@ -13,10 +13,13 @@ operating_modes:
 causes:
 - Restart without explicit reset
 - Start command from another source (network, script)
-faults: []
-verification: analysis
-verification_note: 'Out of forceguard''s scope: the integrator verifies the measure (ISO 13849-1:2023
-  §5.2.2 (manual reset) and §5.2.3 (start/restart); ISO 14118).'
+faults:
+- stop_demand
+verification: simulation
+verification_note: 'forceguard''s share is the latch: a stop demanded by the cell''s protective-stop
+  input holds after the demand is withdrawn, until an explicit reset (simulated with the fault kind
+  stop_demand). Who may call the reset, and from where, is the integrator''s: a manual reset device
+  outside the working area and a start-up interlock (ISO 13849-1:2023 §5.2.2 and §5.2.3; ISO 14118).'
 risk_before:
   severity: S2
   frequency: F1
@@ -27,9 +30,3 @@ risk_before:
   justification: The full arm starts moving near a person (S2); F1 from exposure task standstill_near_arm
     (1/h x 120 s = 3.3 % of the operating time (assumed)); a start without warning is scarcely avoidable
     (P2). Without safety functions.
-out_of_scope:
-  reason: forceguard's guard latches the safe state until its reset() is called (FMEA-025), but who
-    may call reset, and when, is decided by the cell's control and start logic.
-  integrator_measure: a manual reset device outside the working area that is the only way to restart
-    after a stop, and a start-up interlock
-  standard: ISO 13849-1:2023 §5.2.2 (manual reset) and §5.2.3 (start/restart); ISO 14118

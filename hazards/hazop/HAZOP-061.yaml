@@ -18,7 +18,7 @@ safeguards: []
 faults: []
 actions: []
 hazards:
-- {uid: HZ-024, fingerprint: kB-3s9Ct5EQjhoinh7s8pPW3Qx98Xmg-yV23XZnCmlE}
+- {uid: HZ-024, fingerprint: gZfoHezWBiUdFAFj-_bQ7VufKFOWoKeYc6xA64hAjoI}
 requirements: []
 comments: The guard latches until reset() (FMEA-025); the manual reset device and start interlock
   are the integrator's (HZ-024).

@@ -19,5 +19,5 @@ faults: []
 actions: []
 hazards:
 - {uid: HZ-003, fingerprint: JRRTXCSyznudceyXEFOrb-x82CNnHog7lRP6q3Po37E}
-- {uid: HZ-024, fingerprint: kB-3s9Ct5EQjhoinh7s8pPW3Qx98Xmg-yV23XZnCmlE}
+- {uid: HZ-024, fingerprint: gZfoHezWBiUdFAFj-_bQ7VufKFOWoKeYc6xA64hAjoI}
 requirements: []

@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
+from monitors.inputs import CellInputs
 from sim.faults.spec import Fault
 
 
@@ -20,6 +21,7 @@ class FaultPlant(Protocol):
     """What environment and model faults use of :class:`sim.plant.Plant`."""
 
     wall_x: float | None
+    inputs: CellInputs
 
     @property
     def torque_limits(self) -> FloatArray:

@@ -186,6 +186,41 @@ def _tip_radius(plant: FaultPlant) -> float:
     return float(getattr(config, "tip_radius", 0.0))
 
 
+class StopDemand(Effect):
+    """The cell's protective-stop input is on for the window, then off again.
+
+    A person opens the guard door (or breaks the light curtain) and closes it again: while
+    the demand is on the arm must stop; once it is off the arm must stay stopped until an
+    explicit reset (ISO 13849-1:2023 §5.2.2). Without a latching guard the task's reference
+    simply carries on: the arm restarts by itself.
+    """
+
+    def start(self, plant: FaultPlant) -> None:
+        """Demand the stop."""
+        plant.inputs.stop_demand = True
+
+    def stop(self, plant: FaultPlant) -> None:
+        """Withdraw the demand."""
+        plant.inputs.stop_demand = False
+
+
+class Presence(Effect):
+    """The cell's presence input is on for the window: a person is in the working area.
+
+    Not a failure but the cell event the reduced speed answers (ISO 10218-1: 250 mm/s at the
+    TCP while a person may be within reach); with it, a fault's consequences are those of
+    a person being there.
+    """
+
+    def start(self, plant: FaultPlant) -> None:
+        """The person enters."""
+        plant.inputs.presence = True
+
+    def stop(self, plant: FaultPlant) -> None:
+        """The person leaves."""
+        plant.inputs.presence = False
+
+
 class Payload(Effect):
     """An unmodelled payload ``mass`` [kg] at the tool."""
 
@@ -203,7 +238,9 @@ __all__ = [
     "Obstacle",
     "PacketLoss",
     "Payload",
+    "Presence",
     "ReferenceFreeze",
+    "StopDemand",
     "TorqueLoss",
     "TorqueRunaway",
     "TorqueSaturation",

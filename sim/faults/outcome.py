@@ -222,7 +222,7 @@ def run_scenario(
     controller: Any = make_scheme(sc.scheme, arm, **scheme_settings(task))
     g = None
     if guarded:
-        monitors = guard_monitors(arm)
+        monitors = guard_monitors(arm, inputs=plant.inputs)
         unknown = set(without) - {m.monitor_id for m in monitors}
         if unknown:
             raise KeyError(f"no default monitor {', '.join(sorted(unknown))}")

@@ -45,7 +45,7 @@ class FaultKind:
 
     Attributes:
         name: The spec's KIND.
-        category: force_sensor, encoder, actuator, communication, environment or model.
+        category: force_sensor, encoder, actuator, communication, environment, cell or model.
         params: Its parameters.
         help: One line.
         example: A ready spec that creates the hazard in the nominal task.
@@ -145,6 +145,12 @@ _KINDS = (
        FaultParam("stiffness", 75e3, "N/m", 1e3, 1e7,
                   "contact stiffness (ISO/TS 15066 Table A.3: hand 75 N/mm)"),
        FaultParam("damping", 300.0, "N·s/m", 0, 1e5, "contact damping")),
+    _k("stop_demand", "cell", fw.StopDemand,
+       "the cell's protective-stop input is on, then off again (door opened and closed)",
+       "stop_demand@3-3.5"),
+    _k("presence", "cell", fw.Presence,
+       "the cell's presence input is on: a person in the working area (reduced speed applies)",
+       "presence@3-5"),
     _k("payload", "model", fw.Payload, "an unmodelled payload at the tool",
        "payload:mass=25@3-5", FaultParam("mass", 25.0, "kg", 0, 50, "extra mass")),
 )  # fmt: skip

@@ -120,6 +120,11 @@ def _open_loop(o: Outcome) -> bool:
     return o.controller_errors * 1e-3 > BLIND or o.peak_tcp_speed > OVERSPEED
 
 
+def _ran_on(o: Outcome) -> bool:
+    """The arm ran on > 50 ms of a stop demand, or was running again at the end (no latch)."""
+    return o.blind_time > BLIND or o.safe_state in ("", "RUN", "LIMIT")
+
+
 def _clamp(o: Outcome) -> bool:
     return o.final_force > 2.0 * 15.0 or o.peak_force > TRANSIENT_LIMIT + 40.0
 
@@ -184,6 +189,10 @@ SCENARIOS: dict[str, FaultScenario] = {
                                         "damping": 300.0}, "stiffness", 0.2, 0.6,
                       "clamped at > 30 N, or an impact > 260 N (transient limit + 40 N)",
                       _clamp, detect_within=0.1, safe_within=0.1, force_overshoot=150.0),
+        # the guard door is open for 0.4 s, then closed; the run goes on 0.3 s after it
+        FaultScenario("stop_demand", _H, {}, "", 0.0, 0.4,
+                      "the arm runs on > 50 ms of a stop demand, or runs again after it",
+                      _ran_on, detect_within=0.002, safe_within=0.002),
         # 22.5-27.5 kg: unguarded, the modified hybrid sags 0.12-0.20 m (measured; 17-18 kg
         # stays within 0.05 m, 20 kg sags 0.07 m)
         FaultScenario("payload", _H, {"mass": 25.0}, "mass", 0.1, 0.6,

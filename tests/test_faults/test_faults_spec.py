@@ -74,6 +74,7 @@ def test_every_kind_has_a_valid_example_and_help(kind):
         "actuator",
         "communication",
         "environment",
+        "cell",
         "model",
     }
     for p in k.params:
@@ -88,6 +89,7 @@ def test_registry_covers_the_issue():
         "force_noise", "force_nan", "encoder_offset", "encoder_stuck", "torque_loss",
         "torque_saturation", "torque_runaway", "comm_delay", "packet_loss",
         "reference_freeze", "wall_shift", "wall_removed", "obstacle", "payload",
+        "stop_demand", "presence",
     }  # fmt: skip
     assert set(FAULT_KINDS) == expected
 

@@ -124,6 +124,7 @@ def test_monitor_ids_and_safety_functions_match_the_contract(robot):
         "joint_limits": "SF-JOINT-LIMITS", "torque_limit": "SF-TORQUE-LIMIT",
         "sensor_sanity": "SF-SENSOR-SANITY", "singularity": "SF-SINGULARITY",
         "ik_jump": "SF-IK-JUMP", "watchdog": "SF-WATCHDOG", "workspace": "SF-WORKSPACE",
+        "stop_input": "SF-STOP-INPUT", "reduced_speed": "SF-REDUCED-SPEED",
     }  # fmt: skip
     assert contract == SAFETY_FUNCTIONS
     mons = default_monitors(robot)

@@ -10,6 +10,8 @@ import pytest
 
 from controllers import CartesianReference, RobotState, Wrench
 from monitors import (
+    REDUCED_TCP_SPEED,
+    CellInputs,
     FiniteValuesMonitor,
     GuardInputError,
     MonitorTripped,
@@ -49,10 +51,14 @@ class StubController:
 
 
 class Rig:
-    def __init__(self, robot, q0, ref0, **kw):
+    def __init__(self, robot, q0, ref0, inputs=None, **kw):
         self.ctl = StubController()
         self.g = guard(
-            self.ctl, default_monitors(robot), kinematics=robot, model_residual=False, **kw
+            self.ctl,
+            default_monitors(robot, inputs=inputs),
+            kinematics=robot,
+            model_residual=False,
+            **kw,
         )
         self.q0, self.ref, self.t = q0, ref0, 0.0
         self.dq = np.zeros(6)
@@ -88,7 +94,7 @@ def test_nominal_passes_the_controller_through(rig):
     assert rig.g.safe_state == SafeState.RUN and rig.g.events == []
     assert rig.g.config == "stub-config"
     assert rig.g.verdicts[0].monitor_id == "finite_values"
-    assert len(rig.g.verdicts) == 15
+    assert len(rig.g.verdicts) == 17
 
 
 def test_nan_input_is_category_0_at_once(rig):
@@ -144,6 +150,38 @@ def test_stop_latches_and_reset_is_refused_while_the_cause_persists(rig):
     assert rig.ctl.resets == 1
     rig.step()
     assert rig.g.safe_state == SafeState.RUN
+
+
+def test_stop_demand_latches_and_reset_waits_for_its_withdrawal(robot, q0, ref0):
+    inputs = CellInputs()
+    rig = Rig(robot, q0, ref0, inputs=inputs)
+    rig.step()
+    inputs.stop_demand = True
+    rig.step()
+    assert rig.g.safe_state == SafeState.STOP1
+    assert rig.g.events[-1].monitor_id == "stop_input"
+    assert not rig.g.reset()  # the door is still open
+    inputs.stop_demand = False
+    for _ in range(30):
+        rig.step()
+    assert rig.g.safe_state == SafeState.STOP1  # closing the door restarts nothing
+    assert rig.g.reset()
+    rig.step()
+    assert rig.g.safe_state == SafeState.RUN
+
+
+def test_presence_selects_the_reduced_speed(robot, q0, ref0):
+    inputs = CellInputs()
+    rig = Rig(robot, q0, ref0, inputs=inputs)
+    rig.dq = np.array([0.0, 0.6, 0.0, 0.0, 0.0, 0.0])  # a TCP speed between 0.25 and 1 m/s
+    rig.step()
+    speed = {v.monitor_id: v.measured for v in rig.g.verdicts}["tcp_speed"]
+    assert REDUCED_TCP_SPEED < speed < 0.95, speed
+    assert rig.g.safe_state == SafeState.RUN
+    inputs.presence = True
+    rig.step()
+    assert rig.g.safe_state == SafeState.STOP0
+    assert rig.g.events[-1].monitor_id == "reduced_speed"
 
 
 def test_limit_scales_the_force_set_point_and_is_released(rig):
@@ -232,7 +270,7 @@ def test_finite_check_is_added_first(robot, ref0):
     mons = [m for m in default_monitors(robot) if m.monitor_id != "finite_values"][::-1]
     g = guard(StubController(), mons, kinematics=robot, model_residual=False)
     assert isinstance(g.monitors[0], FiniteValuesMonitor)
-    assert len(g.monitors) == 15
+    assert len(g.monitors) == len(default_monitors(robot))
     assert all(math.isfinite(x) and x > 0 for x in g.latencies().values())
 
 

@@ -28,14 +28,15 @@ C5 = {
     "elbow_speed": "SF-ELBOW-SPEED", "joint_limits": "SF-JOINT-LIMITS",
     "torque_limit": "SF-TORQUE-LIMIT", "sensor_sanity": "SF-SENSOR-SANITY",
     "singularity": "SF-SINGULARITY", "ik_jump": "SF-IK-JUMP", "watchdog": "SF-WATCHDOG",
-    "workspace": "SF-WORKSPACE",
+    "workspace": "SF-WORKSPACE", "stop_input": "SF-STOP-INPUT",
+    "reduced_speed": "SF-REDUCED-SPEED",
 }  # fmt: skip
 # Fault kinds the fault-injection layer offers (issue 4 / the brief).
 SIMULATED = {
     "force_dropout", "force_freeze", "force_bias", "force_gain", "force_spike", "force_noise",
     "force_nan", "encoder_offset", "encoder_stuck", "torque_loss", "torque_saturation",
     "torque_runaway", "comm_delay", "packet_loss", "reference_freeze", "wall_shift",
-    "wall_removed", "obstacle", "payload",
+    "wall_removed", "obstacle", "payload", "stop_demand", "presence",
 }  # fmt: skip
 
 
@@ -224,7 +225,7 @@ def test_monitor_ids_agree_with_the_monitors_package(records: RecordSet) -> None
     base = importlib.import_module("monitors.base")
     found: dict[str, str] = {}
     for name in ("error_bounds", "finite", "force", "limits", "sensor", "singularity", "speed",
-                 "watchdog", "workspace"):  # fmt: skip
+                 "watchdog", "workspace", "stop_input", "reduced_speed"):  # fmt: skip
         module = importlib.import_module(f"monitors.{name}")
         for obj in vars(module).values():
             if (

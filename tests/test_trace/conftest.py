@@ -192,7 +192,7 @@ class ClosedLoop:
         loop is returned in :attr:`Outcome.escaped` instead of raised.
         """
         plant = Plant(plant_config or self.config)
-        monitors = default_monitors(plant.robot, **(monitor_overrides or {}))
+        monitors = default_monitors(plant.robot, inputs=plant.inputs, **(monitor_overrides or {}))
         switch = current_mitigation()
         kept = switch.apply(monitors)
         removed = tuple(m.monitor_id for m in monitors if m not in kept)
