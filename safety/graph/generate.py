@@ -5,12 +5,17 @@ link H. A cause ``c`` is a basic event with the failure rate of its occurrence r
 (``analysis.yaml``'s scale) over the mission time. A cause that safety functions mitigate
 (FMEA ``detection_controls``, HAZOP ``safeguards``) enters as ``AND(c, failure of SF₁, …)``:
 the hazard needs the cause *and* every function meant to catch it to fail; each safety
-function's failure is one shared basic event with λ = its target PFHd. A cause with no
-safety function enters the OR directly, so the tree shows what each monitor buys.
+function's failure is one shared basic event with λ = the PFHd its implemented architecture
+achieves (:func:`verified_pfhd`, the PL verification of its safety-related part records), never
+its target PFHd (that would credit the function with the very figure it must be shown to
+meet). A function without a verified PFHd gets no credit: its failure event has probability 1.
+A cause with no safety function enters the OR directly, so the tree shows what each monitor
+buys.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 from safety.errors import SafetyError
@@ -32,18 +37,59 @@ class NoCauseError(SafetyError, ValueError):
         super().__init__(f"{uid}: no active FMEA or HAZOP entry links this hazard; no tree")
 
 
-def _sf_failure(fn: SafetyFunction, mission: float) -> dict[str, Any]:
-    return {
+def verified_pfhd(records: RecordSet) -> dict[str, tuple[float | None, str]]:
+    """Each safety function's PFHd as implemented [1/h], from the PL verification.
+
+    The implemented safety-related parts of a function (``implemented: true``) are verified
+    with :func:`safety.pl.verify`; a function with several takes the worst (largest) PFHd.
+
+    Returns:
+        Function uid → (PFHd or None, the part uids it comes from). None: a part could not be
+        quantified. A function with no implemented part is absent.
+    """
+    from safety.pl.verify import verify  # local: the PL package draws on this one's graph model
+
+    found: dict[str, list[tuple[float | None, str]]] = {}
+    for result in verify(records):
+        if result.implemented:
+            found.setdefault(result.function, []).append((result.pfhd, result.part))
+    out: dict[str, tuple[float | None, str]] = {}
+    for uid, results in found.items():
+        rates = [r for r, _ in results]
+        parts = ", ".join(sorted(p for _, p in results))
+        worst = None if any(r is None for r in rates) else max(r for r in rates if r is not None)
+        out[uid] = (worst, parts)
+    return out
+
+
+def _sf_failure(
+    fn: SafetyFunction, mission: float, pfhd: Mapping[str, tuple[float | None, str]]
+) -> dict[str, Any]:
+    event: dict[str, Any] = {
         "id": f"F-{fn.uid}",
         "label": f"{fn.title} ({fn.monitor_id}) fails dangerously",
-        "failure_rate": fn.target_pfhd,
-        "mission_time_h": mission,
         "source": fn.uid,
     }
+    rate, parts = pfhd.get(fn.uid, (None, ""))
+    if rate is None:
+        why = f"{parts} not quantified" if parts else "no implemented safety-related part"
+        event["probability"] = 1.0
+        event["data_source"] = f"no verified PFHd ({why}): no credit taken for {fn.uid}"
+        return event
+    event["failure_rate"] = rate
+    event["mission_time_h"] = mission
+    event["data_source"] = f"PFHd of {parts} as implemented (PL verification, ISO 13849-1)"
+    return event
 
 
-def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
+def generate_fault_tree(
+    records: RecordSet,
+    hazard_uid: str,
+    pfhd: Mapping[str, tuple[float | None, str]] | None = None,
+) -> FaultTree:
     """The generated fault tree ``FT-HZ-NNN`` of one hazard (the fault-tree record shape).
+
+    ``pfhd`` is :func:`verified_pfhd` of the records (computed when not given).
 
     Raises:
         UnknownRecordError: No such hazard.
@@ -58,6 +104,7 @@ def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
     causes = cause_records(records, hazard_uid)
     if not causes:
         raise NoCauseError(hazard_uid)
+    rates = verified_pfhd(records) if pfhd is None else pfhd
     gates: list[dict[str, Any]] = []
     events: dict[str, dict[str, Any]] = {}
     top_inputs: list[str] = []
@@ -77,6 +124,11 @@ def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
             "failure_rate": analysis.failure_rate(occurrence),
             "mission_time_h": mission,
             "source": cause.uid,
+            "data_source": (
+                f"occurrence rating {occurrence} on analysis.yaml's occurrence scale (a ranking, "
+                "not a sourced failure rate)"
+            ),
+            "assumption": True,
         }
         functions = [
             f
@@ -87,7 +139,7 @@ def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
             top_inputs.append(cause_id)
             continue
         for fn in functions:
-            events.setdefault(f"F-{fn.uid}", _sf_failure(fn, mission))
+            events.setdefault(f"F-{fn.uid}", _sf_failure(fn, mission, rates))
         gate_id = f"G-{cause.uid}"
         gates.append(
             {
@@ -117,8 +169,9 @@ def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
                 f"Generated from the records for {hazard.uid}: OR over its {len(causes)} "
                 "FMEA/HAZOP causes; a cause mitigated by safety functions is "
                 "AND(cause, their failures). "
-                f"Cause rates from the occurrence scale, function rates = target PFHd, mission "
-                f"time {mission:g} h."
+                f"Cause rates from the occurrence scale, function rates = the PFHd verified for "
+                f"the implemented architecture (no credit without one), mission time "
+                f"{mission:g} h."
             ),
             "gates": gates,
             "basic_events": [events[k] for k in sorted(events)],
@@ -129,10 +182,11 @@ def generate_fault_tree(records: RecordSet, hazard_uid: str) -> FaultTree:
 def generate_all(records: RecordSet) -> dict[str, FaultTree]:
     """Generated trees of every active hazard that has causes, keyed by hazard uid."""
     trees: dict[str, FaultTree] = {}
+    rates = verified_pfhd(records)
     for hazard in records.hazards:
         if hazard.active and cause_records(records, hazard.uid):
-            trees[hazard.uid] = generate_fault_tree(records, hazard.uid)
+            trees[hazard.uid] = generate_fault_tree(records, hazard.uid, rates)
     return trees
 
 
-__all__ = ["NoCauseError", "generate_all", "generate_fault_tree"]
+__all__ = ["NoCauseError", "generate_all", "generate_fault_tree", "verified_pfhd"]

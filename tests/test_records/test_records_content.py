@@ -17,6 +17,7 @@ from safety.graph import (
     to_dot,
     trace_graph,
 )
+from safety.pl.verify import verify
 from safety.records import FaultTree, Guideword
 from safety.store import RecordSet, default_hazards_dir, load
 
@@ -119,9 +120,12 @@ def test_generated_trees_show_what_each_monitor_buys(records: RecordSet) -> None
     assert gate.kind == "and"
     assert gate.inputs == ("C-FMEA-022", "F-SF-WORKSPACE", "F-SF-CART-ERROR", "F-SF-TCP-SPEED")
     events = {e.id: e for e in tree.basic_events}
-    assert (
-        events["F-SF-WORKSPACE"].failure_rate == records.safety_function("SF-WORKSPACE").target_pfhd
-    )
+    # the function's PFHd as implemented (PL verification), never its target (circular)
+    workspace = events["F-SF-WORKSPACE"]
+    implemented = [r for r in verify(records) if r.function == "SF-WORKSPACE" and r.implemented]
+    assert workspace.failure_rate == max(r.pfhd for r in implemented if r.pfhd is not None)
+    assert workspace.failure_rate != records.safety_function("SF-WORKSPACE").target_pfhd
+    assert workspace.data_source and "SRP-WORKSPACE-1CH" in workspace.data_source
     assert tree.hazard is not None
     assert tree.hazard.fingerprint == records.fingerprint("HZ-015")
     # a cause with no detecting function enters the top OR directly (FMEA-024 for HZ-001)
@@ -198,7 +202,12 @@ def test_trees_compute_and_agree_with_the_fta_engine(records: RecordSet) -> None
     trees = [*records.fault_trees, generate_fault_tree(records, "HZ-013")]
     exact = {t.uid: exact_by_enumeration(t) for t in trees}
     for uid, value in exact.items():
-        assert 0.0 < value < 0.05, uid  # rare top events with monitors in place
+        # the stored trees: rare top events with monitors in place; the generated one takes
+        # the PFHd the functions achieve as implemented (single channel, category B, about
+        # 3.7e-5/h): over the 8760 h mission a function fails with probability ≈ 0.28, so
+        # its top event is no rare event
+        upper = 1.0 if uid.startswith("FT-HZ-") else 0.05
+        assert 0.0 < value < upper, uid
     try:
         fta = importlib.import_module("safety.fta")
         from_record, analyze = fta.from_record, fta.analyze
