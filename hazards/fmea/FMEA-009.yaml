@@ -15,7 +15,7 @@ local_effect: Joint produces no torque
 next_higher_effect: Arm sags under gravity
 end_effect: Arm drops onto the surface or a person
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 detection_method: Joint/Cartesian error bounds; brakes on stop 0
 prevention_controls:
 - Amplifier status monitoring

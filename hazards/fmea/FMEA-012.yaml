@@ -14,7 +14,7 @@ local_effect: Joint slips with power off
 next_higher_effect: Arm sinks after a stop
 end_effect: Arm drops after a category 0/1 stop
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 - {uid: HZ-026, fingerprint: GkpmfVz2CPeVxk40iRLt4KZTeM9RgFCpqGfpwWp6Ujw}
 detection_method: None in operation (no encoder monitoring with power off in this design)
 prevention_controls:

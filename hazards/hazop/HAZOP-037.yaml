@@ -22,7 +22,7 @@ faults:
 occurrence: 3
 actions: []
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 requirements:
 - {uid: SR-006, fingerprint: dzLoJolZe9ydW5IEsk6PqOSd5zU_oWYT6EGov3sfUdk}
 - {uid: SR-013, fingerprint: lMLX01wBRwUy6MFpXtZGESdH73rsHXCIwcGPbMYBsMA}

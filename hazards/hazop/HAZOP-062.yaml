@@ -20,5 +20,5 @@ faults: []
 actions: []
 hazards:
 - {uid: HZ-026, fingerprint: GkpmfVz2CPeVxk40iRLt4KZTeM9RgFCpqGfpwWp6Ujw}
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 requirements: []

@@ -12,7 +12,7 @@ text: 'The guarded controller shall stop the arm (category 1, brakes applied whe
   off together.'
 rationale: Without torque on a joint only the brakes can hold the arm against gravity.
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 - {uid: HZ-017, fingerprint: r2wjESNEelToeGImWOasCxcEPL8-gONqLhlS4EzuR4I}
 verification: test
 acceptance: Drop ≤ the Cartesian error bound plus the braking distance.

@@ -122,7 +122,7 @@ def _open_loop(o: Outcome) -> bool:
 
 def _ran_on(o: Outcome) -> bool:
     """The arm ran on > 50 ms of a stop demand, or was running again at the end (no latch)."""
-    return o.blind_time > BLIND or o.safe_state in ("", "RUN", "LIMIT")
+    return o.blind_time > BLIND or o.safe_state in ("RUN", "LIMIT")
 
 
 def _clamp(o: Outcome) -> bool:
