@@ -35,7 +35,8 @@ def test_forceguard_records_miss_their_plr(capsys: pytest.CaptureFixture[str]) -
     assert "two channel (design, not implemented)" in out
     for function in load(default_hazards_dir()).safety_functions:
         assert f"FAIL {function.uid}: PLr {function.plr.value}; as implemented" in out
-    assert "15 of 15 safety function(s) miss their PLr as implemented" in out
+    n = len(load(default_hazards_dir()).safety_functions)
+    assert f"{n} of {n} safety function(s) miss their PLr as implemented" in out
 
 
 def test_a_passing_architecture_exits_0(
