@@ -129,6 +129,7 @@ def run_scheme(
     robot: Any = "puma560",
     video: Path | None = None,
     still: bool = False,
+    presence: bool = False,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -145,6 +146,9 @@ def run_scheme(
             site and the controller's model are this arm.
         video: Write the run's video here (``.mp4`` or ``.gif``, :mod:`sim.video`).
         still: Write ``still.png`` (the last frame rendered) under ``out_dir/scheme``.
+        presence: The cell's presence input is on for the whole run (a person may be in the
+            working area): with the guard, the TCP speed is limited to the ISO 10218-1
+            reduced speed, 250 mm/s (SF-REDUCED-SPEED).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -163,13 +167,14 @@ def run_scheme(
 
         hooks = FaultSet([parse_fault_spec(f) for f in faults], seed=seed)
     guarded: Any = None
+    plant.inputs.presence = presence
     if use_guard:
         from monitors import guard
         from sim.guarding import guard_monitors
 
         guarded = guard(
             controller,
-            guard_monitors(plant.robot),
+            guard_monitors(plant.robot, inputs=plant.inputs),
             kinematics=plant.robot,
             control_period=plant.control_period,
         )
@@ -188,6 +193,8 @@ def run_scheme(
         metrics["faults"] = list(faults)
     if settings:
         metrics["settings"] = dict(settings)
+    if presence:
+        metrics["presence"] = True
     if plant.robot.name != "puma560":
         metrics["robot"] = plant.robot.name
     if guarded is not None:
@@ -323,6 +330,7 @@ def handle(args: argparse.Namespace) -> int:
             robot=robot,
             video=video,
             still=args.still,
+            presence=args.presence,
         )
         results.append(m)
         if not args.json:
@@ -381,6 +389,12 @@ def register(subparsers: Any) -> None:
         "--still",
         action="store_true",
         help="with --out: also render OUT/<scheme>/still.png (the run's last frame)",
+    )
+    p.add_argument(
+        "--presence",
+        action="store_true",
+        help="the cell's presence input is on (a person may be in the working area): with "
+        "--guard the TCP speed is limited to 250 mm/s (ISO 10218-1 reduced speed)",
     )
     add_robot_argument(p)
     add_set_argument(
