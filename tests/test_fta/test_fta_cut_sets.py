@@ -5,7 +5,10 @@ proxy variables) are analysed and every figure the ZDD gives — the count by or
 probable sets listed, the rare-event and MCUB sums, the occurrences, the cutoff — is compared
 with the minimal solutions of the tree's truth table. The engine's interpreted form (numba's
 ``py_func``, with its helpers interpreted too) is the reference of the compiled one, and a
-mutant of it without the minimality step (``without``) must fail the enumeration check.
+mutant of it without the minimality step (``without``) must fail the enumeration check. A
+tree whose BDD asks ``minsol`` for one edge at two order limits (reached by the random trees
+rarely: their modules leave little reconvergence) checks the truncation of the larger
+limit's family at every limit.
 """
 
 from __future__ import annotations
@@ -35,6 +38,8 @@ SUM_ATOL = 1e-15  # [-] probability
 EXAMPLES = 40
 #: The line of the engine that makes a result minimal (in ``minsol`` and ``minimal``).
 MINIMALITY_STEP = "fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]"
+#: The line of ``minsol`` that truncates the family of an edge's largest limit to a smaller one.
+TRUNCATION_STEP = "fr[b + _STAGE], co, cf, cl = 5, TRUNCATE, ret, lim"
 
 
 @st.composite
@@ -184,6 +189,38 @@ def test_a_mutant_without_the_minimality_step_fails_the_enumeration_check() -> N
         check_against_enumeration(model, 20, 5)  # the interpreted engine passes
     with engine(interpreted_engine(drop_minimality)), pytest.raises(AssertionError):
         check_against_enumeration(model, 20, 5)
+
+
+def _reconvergent_tree() -> FaultTreeModel:
+    """(x ∧ y ∧ h) ∨ (w ∧ h) ∨ (c ∧ z), h = (a ∧ b) ∨ c: not a module (c is outside it).
+
+    The BDD reaches w ∧ h through one then-edge (x) and through none, so ``minsol`` is asked
+    for it at two order limits and truncates the larger one's family (at limit 3).
+    """
+    basics = {n: BasicEvent(n, Constant(0.01)) for n in "abcwxyz"}
+    gates = {
+        "ab": Gate("ab", "and", ("a", "b")),
+        "h": Gate("h", "or", ("ab", "c")),
+        "xyh": Gate("xyh", "and", ("x", "y", "h")),
+        "wh": Gate("wh", "and", ("w", "h")),
+        "cz": Gate("cz", "and", ("c", "z")),
+        "top": Gate("top", "or", ("xyh", "wh", "cz")),
+    }
+    return FaultTreeModel("top", gates, basics, {})
+
+
+def test_the_truncation_to_a_smaller_limit_runs_and_equals_enumeration() -> None:
+    def stop_there(src: str) -> str:
+        assert TRUNCATION_STEP in src, "the engine's truncation step moved: update the mutant"
+        return src.replace(TRUNCATION_STEP, "raise RuntimeError('truncation step')")
+
+    model = _reconvergent_tree()
+    with engine(interpreted_engine(stop_there)), pytest.raises(RuntimeError, match="truncation"):
+        analyze(model, limit_order=3)  # the step is reached on this tree
+    for limit in range(1, 7):
+        check_against_enumeration(model, limit, 5)  # compiled
+    with engine(interpreted_engine()):
+        check_against_enumeration(model, 3, 5)
 
 
 @settings(max_examples=EXAMPLES, deadline=None)
