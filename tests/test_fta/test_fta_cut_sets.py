@@ -168,15 +168,20 @@ def test_interpreted_engine_is_the_reference_of_the_compiled(model: FaultTreeMod
     assert got.mcs_by_order == want.mcs_by_order
 
 
+def _tree(events: str, *gates: Gate) -> FaultTreeModel:
+    """Events named by the letters of ``events`` (P = 0.01 each); the last gate is the top."""
+    basics = {n: BasicEvent(n, Constant(0.01)) for n in events}
+    return FaultTreeModel(gates[-1].id, {g.id: g for g in gates}, basics, {})
+
+
 def _absorbing_tree() -> FaultTreeModel:
     """(a ∧ c ∧ d) ∨ e ∨ (a ∧ b): the BDD's ``a``-branch holds {e}, which must absorb {a, e}."""
-    basics = {n: BasicEvent(n, Constant(0.01)) for n in "abcde"}
-    gates = {
-        "acd": Gate("acd", "and", ("a", "d", "c")),
-        "ab": Gate("ab", "atleast", ("a", "b"), 2),
-        "top": Gate("top", "or", ("acd", "e", "ab")),
-    }
-    return FaultTreeModel("top", gates, basics, {})
+    return _tree(
+        "abcde",
+        Gate("acd", "and", ("a", "d", "c")),
+        Gate("ab", "atleast", ("a", "b"), 2),
+        Gate("top", "or", ("acd", "e", "ab")),
+    )
 
 
 def test_a_mutant_without_the_minimality_step_fails_the_enumeration_check() -> None:
@@ -197,16 +202,15 @@ def _reconvergent_tree() -> FaultTreeModel:
     The BDD reaches w ∧ h through one then-edge (x) and through none, so ``minsol`` is asked
     for it at two order limits and truncates the larger one's family (at limit 3).
     """
-    basics = {n: BasicEvent(n, Constant(0.01)) for n in "abcwxyz"}
-    gates = {
-        "ab": Gate("ab", "and", ("a", "b")),
-        "h": Gate("h", "or", ("ab", "c")),
-        "xyh": Gate("xyh", "and", ("x", "y", "h")),
-        "wh": Gate("wh", "and", ("w", "h")),
-        "cz": Gate("cz", "and", ("c", "z")),
-        "top": Gate("top", "or", ("xyh", "wh", "cz")),
-    }
-    return FaultTreeModel("top", gates, basics, {})
+    return _tree(
+        "abcwxyz",
+        Gate("ab", "and", ("a", "b")),
+        Gate("h", "or", ("ab", "c")),
+        Gate("xyh", "and", ("x", "y", "h")),
+        Gate("wh", "and", ("w", "h")),
+        Gate("cz", "and", ("c", "z")),
+        Gate("top", "or", ("xyh", "wh", "cz")),
+    )
 
 
 def test_the_truncation_to_a_smaller_limit_runs_and_equals_enumeration() -> None:
