@@ -72,10 +72,11 @@ bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'
 	$(PY) benchmarks/run_all.py
 
-# Re-runs the nominal tasks and the sweep behind the docs' experiment tables (docs/generated/).
+# Re-runs the nominal tasks, the sweep and the curved-surface comparison behind the docs' experiment tables (docs/generated/).
 EXPERIMENT_SAMPLES ?= 10
 experiments: $(STAMP)
 	$(PY) docs/_scripts/experiments.py --samples $(EXPERIMENT_SAMPLES) --workers 2
+	$(PY) docs/_scripts/curved.py --samples 3 --workers 2
 
 clean:
 	rm -rf $(VENV) $(OUT) site .pytest_cache .mypy_cache .ruff_cache .hypothesis

@@ -48,6 +48,9 @@ ABOUT = {
     "(median [µs] per step): the guard with its own model (the default, independent channel) "
     "and with `share_model=True` (`shared_model_*`, the controller's model terms) beside it; "
     "the split of the guard's step and each monitor's own fast test (`quick`).",
+    "bench_tasks": "A task's reference per control cycle (median per reference of a block of "
+    "the loop's size [µs]) for every built-in task, beside the paper's circle task object, and "
+    "the closed loop's real-time factor (modified hybrid, Puma 560) on each built-in task.",
     "bench_fta": "Fault-tree analysis of the Open-PSA benchmark trees (exact probability, "
     "minimal cut sets, importance) [s], against the `faultree` package in the same run.",
 }

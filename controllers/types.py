@@ -88,6 +88,8 @@ class RobotState:
 
 #: Tolerance of the orthonormality check of a rotation matrix [-].
 ROTATION_ATOL = 1e-6
+#: Tolerance of the unit-length check of a reference's surface normal, on |n|² [-].
+NORMAL_ATOL = 1e-6
 
 
 def _is_rotation(rot: FloatArray) -> bool:
@@ -126,6 +128,11 @@ class CartesianReference:
             [m/s², rad/s²].
         wrench: Desired contact wrench F_D that the tool applies to the environment,
             [force; torque], shape (6,) [N, N·m]. Zero for pure motion.
+        normal: The surface normal at the contact point, a unit vector pointing from the
+            tool into the surface (the direction the tool presses), shape (3,) [-]; or
+            ``None`` (a task without a surface model: the schemes' configured force axes
+            apply). The schemes' force axes follow it every step (the hybrid's selection
+            matrix S = I − n nᵀ, the impedance and admittance force axis n).
     """
 
     position: FloatArray
@@ -133,6 +140,7 @@ class CartesianReference:
     velocity: FloatArray = field(default_factory=_zeros6)
     acceleration: FloatArray = field(default_factory=_zeros6)
     wrench: FloatArray = field(default_factory=_zeros6)
+    normal: FloatArray | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "position", frozen_array(self.position, (3,), "position"))
@@ -145,6 +153,11 @@ class CartesianReference:
             self, "acceleration", frozen_array(self.acceleration, (6,), "acceleration")
         )
         object.__setattr__(self, "wrench", frozen_array(self.wrench, (6,), "wrench"))
+        if self.normal is not None:
+            n = frozen_array(self.normal, (3,), "normal")
+            if abs(float(n @ n) - 1.0) > NORMAL_ATOL:
+                raise InputError("normal", f"is not a unit vector (|n| = {float(np.sqrt(n @ n))})")
+            object.__setattr__(self, "normal", n)
 
     @property
     def pose(self) -> FloatArray:
@@ -278,6 +291,7 @@ class StepTerms(Protocol):
 
 
 __all__ = [
+    "NORMAL_ATOL",
     "N_JOINTS",
     "CartesianReference",
     "Controller",

@@ -99,6 +99,42 @@ def add_robot_argument(p: argparse.ArgumentParser) -> None:
     )
 
 
+def add_task_argument(p: argparse.ArgumentParser) -> None:
+    """``--task NAME|FILE``: a built-in task (``forceguard tasks``) or a task file."""
+    p.add_argument(
+        "--task",
+        metavar="NAME|FILE",
+        help="built-in task (see `forceguard tasks`) or a task file (default: the paper's circle)",
+    )
+
+
+def load_task_argument(value: str | None) -> Any:
+    """The task file of ``--task`` (None: the paper's circle); a bad file is a UsageError."""
+    if value is None:
+        return None
+    from sim.tasks import TaskFileError, load_task
+
+    try:
+        return load_task(value)
+    except TaskFileError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def parse_friction(value: str | None, task: Any) -> float | None:
+    """``--friction MU``: a number ≥ 0, only with ``--task``."""
+    if value is None:
+        return None
+    if task is None:
+        raise UsageError("--friction needs --task (the paper's wall is frictionless)")
+    try:
+        mu = float(value)
+    except ValueError:
+        mu = math.nan
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise UsageError(f"invalid --friction {value!r}; valid: a number ≥ 0")
+    return mu
+
+
 def check_settings(
     schemes: tuple[str, ...], settings: dict[str, float | bool], robot: Any = None
 ) -> None:
@@ -126,6 +162,8 @@ def run_scheme(
     seed: int = 0,
     figures: bool = True,
     robot: Any = "puma560",
+    task: Any = None,
+    friction: float | None = None,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -140,6 +178,8 @@ def run_scheme(
         figures: Whether to write the PNG figures.
         robot: A built-in arm's name or a :class:`controllers.Robot`; the plant, the task's
             site and the controller's model are this arm.
+        task: A task file (:func:`sim.tasks.load_task`); the paper's circle when None.
+        friction: Coulomb μ of the task's surface, replacing the file's (with ``task``).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -149,9 +189,20 @@ def run_scheme(
     from sim.metrics import compute_metrics
     from sim.workspace import scheme_settings, setup
 
-    plant, task = setup(scheme, robot)
+    if task is not None:
+        from sim.tasks.build import setup_surface_task, surface_scheme_settings
+        from sim.workspace import arm
+
+        loaded = task
+        plant, task = setup_surface_task(
+            loaded, scheme, arm(robot) if isinstance(robot, str) else robot, friction=friction
+        )
+        fixed: dict[str, Any] = surface_scheme_settings(task)
+    else:
+        plant, task = setup(scheme, robot)
+        fixed = scheme_settings(task)
     model: Any = plant.robot  # any Robot; the schemes' own protocol is narrower in its typing
-    controller: Any = make_scheme(scheme, model, **{**scheme_settings(task), **(settings or {})})
+    controller: Any = make_scheme(scheme, model, **{**fixed, **(settings or {})})
     hooks: Any = None
     if faults:
         from sim.faults import FaultSet, parse_fault_spec
@@ -173,7 +224,13 @@ def run_scheme(
         plant, controller, task, duration or task.nominal_duration, hooks, scheme=scheme
     )
     stopped = guarded is not None and guarded.safe_state.name.startswith("STOP")
-    metrics = compute_metrics(trace, task, stopped=stopped)
+    surface_task = not hasattr(task, "center")
+    if surface_task:
+        from sim.tasks.metrics import surface_metrics
+
+        metrics = surface_metrics(trace, task, stopped=stopped)
+    else:
+        metrics = compute_metrics(trace, task, stopped=stopped)
     if faults:
         metrics["faults"] = list(faults)
     if settings:
@@ -187,7 +244,11 @@ def run_scheme(
         folder = out_dir / scheme
         folder.mkdir(parents=True, exist_ok=True)
         files = {"trace": str(trace.save(folder / "trace.npz"))}
-        if figures:
+        if figures and surface_task:
+            from sim.tasks.metrics import surface_figure
+
+            files["path"] = str(surface_figure(trace, task, folder / "path.png"))
+        elif figures:
             from sim.plots import circle_figure, force_figure
 
             files["circle"] = str(circle_figure(trace, task, folder / "circle.png"))
@@ -205,6 +266,15 @@ def _summary(m: dict[str, Any]) -> str:
     def num(key: str, fmt: str) -> str:
         v = m.get(key)
         return "n/a" if v is None else format(v, fmt)
+
+    if "task" in m:
+        return (
+            f"{m['scheme']:<22} {m['task']}: rms path {num('rms_path_error_m', '.2e')} m  "
+            f"rms force err {num('rms_force_error_n', '.3f')} N  "
+            f"rms tangential {num('rms_tangential_force_n', '.3f')} N  "
+            f"friction {num('mean_friction_force_n', '.3f')} N  peak {num('peak_force_n', '.1f')} N"
+            f"  diverged {m['diverged']}  converged {m['converged']}"
+        )
 
     line = (
         f"{m['scheme']:<22} rms radial {num('rms_radial_error_m', '.2e')} m  "
@@ -247,24 +317,34 @@ def handle(args: argparse.Namespace) -> int:
     schemes = parse_schemes(args.scheme)
     duration = parse_duration(args.duration)
     settings = parse_settings(args.set)
+    from sim.errors import SimError
     from sim.workspace import arm
 
     robot = arm(parse_robot(args.robot))
     check_settings(schemes, settings, robot)
     check_faults(args.fault, schemes, duration)
+    task = load_task_argument(args.task)
+    friction = parse_friction(args.friction, task)
     out = Path(args.out)
     results = []
     for scheme in schemes:
-        m = run_scheme(
-            scheme,
-            out,
-            settings=settings,
-            duration=duration,
-            faults=tuple(args.fault or ()),
-            use_guard=args.guard,
-            seed=args.seed,
-            robot=robot,
-        )
+        try:
+            m = run_scheme(
+                scheme,
+                out,
+                settings=settings,
+                duration=duration,
+                faults=tuple(args.fault or ()),
+                use_guard=args.guard,
+                seed=args.seed,
+                robot=robot,
+                task=task,
+                friction=friction,
+            )
+        except SimError as exc:  # a task the arm cannot do, a bad waypoint file: before the run
+            if task is None:
+                raise
+            raise UsageError(str(exc)) from None
         results.append(m)
         if not args.json:
             print(_summary(m))
@@ -307,6 +387,12 @@ def register(subparsers: Any) -> None:
         "--guard", action="store_true", help="wrap the controller in the default safety monitors"
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the fault set (default 0)")
+    add_task_argument(p)
+    p.add_argument(
+        "--friction",
+        metavar="MU",
+        help="Coulomb friction μ of the task's surface, replacing the file's (with --task)",
+    )
     add_robot_argument(p)
     add_set_argument(
         p, "scheme configuration override, e.g. ki=0.002 or pd_omega_n=40 (repeatable)"
@@ -318,9 +404,12 @@ __all__ = [
     "MAX_DURATION",
     "UsageError",
     "add_robot_argument",
+    "add_task_argument",
     "check_faults",
     "handle",
+    "load_task_argument",
     "parse_duration",
+    "parse_friction",
     "parse_robot",
     "parse_schemes",
     "register",

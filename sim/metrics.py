@@ -63,6 +63,30 @@ def _rms(x: FloatArray) -> float | None:
     return float(np.sqrt(np.mean(x * x))) if x.size else None
 
 
+def outcome(trace: Trace, *, stopped: bool = False) -> tuple[float, float, bool, bool]:
+    """The run's final position [m] and orientation [deg] errors, ``diverged``, ``converged``.
+
+    See the module docstring (``diverged``; the sweep's convergence test).
+    """
+    t = trace.t
+    finite = bool(np.all(np.isfinite(trace.q)) and np.all(np.isfinite(trace.tool_pos)))
+    pos_err = position_error_m(trace)
+    ang_err = orientation_error_deg(trace)
+    final_pos = float(pos_err[-1]) if finite else math.inf
+    final_ang = float(ang_err[-1]) if finite else math.inf
+    unstable = not math.isnan(trace.diverged_at) or not finite
+    diverged = unstable or (
+        not stopped and (final_pos > DIVERGED_POSITION_M or final_ang > DIVERGED_ANGLE_DEG)
+    )
+    window = t >= t[-1] - CONVERGED_WINDOW_S
+    converged = (
+        not diverged
+        and float(np.max(pos_err[window])) <= CONVERGED_POSITION_M
+        and float(np.max(ang_err[window])) <= CONVERGED_ANGLE_DEG
+    )
+    return final_pos, final_ang, bool(diverged), bool(converged)
+
+
 def compute_metrics(trace: Trace, task: CircleTask, *, stopped: bool = False) -> dict[str, Any]:
     """The metrics dictionary (JSON-ready) of one run; see the module docstring.
 
@@ -84,20 +108,7 @@ def compute_metrics(trace: Trace, task: CircleTask, *, stopped: bool = False) ->
     yz = trace.tool_pos[:, 1:] - np.asarray(task.center)
     radial = np.hypot(yz[:, 0], yz[:, 1]) - task.radius
     f_err = force - trace.ref_wrench[:, 0]
-    pos_err = position_error_m(trace)
-    ang_err = orientation_error_deg(trace)
-    final_pos = float(pos_err[-1]) if finite else math.inf
-    final_ang = float(ang_err[-1]) if finite else math.inf
-    unstable = not math.isnan(trace.diverged_at) or not finite
-    diverged = unstable or (
-        not stopped and (final_pos > DIVERGED_POSITION_M or final_ang > DIVERGED_ANGLE_DEG)
-    )
-    window = t >= t[-1] - CONVERGED_WINDOW_S
-    converged = (
-        not diverged
-        and float(np.max(pos_err[window])) <= CONVERGED_POSITION_M
-        and float(np.max(ang_err[window])) <= CONVERGED_ANGLE_DEG
-    )
+    final_pos, final_ang, diverged, converged = outcome(trace, stopped=stopped)
     peak = float(np.max(np.linalg.norm(trace.wrench_true[:, :3], axis=1))) if finite else math.inf
     return {
         "scheme": trace.scheme,
@@ -128,6 +139,7 @@ __all__ = [
     "IN_CONTACT_N",
     "TRANSIENT_S",
     "compute_metrics",
+    "outcome",
     "orientation_error_deg",
     "position_error_m",
 ]

@@ -46,8 +46,27 @@ from sim.plant_model import (
 from sim.plant_sensor import Recording, TipForceReader, tip_contact_force_check
 
 _new = object.__new__
+#: Tangential speed below which the surface's friction is viscous (regularised Coulomb) [m/s].
+FRICTION_SLIP_SPEED = 0.01
 _ZERO_WRENCH = np.zeros(6)
 _ZERO_WRENCH.setflags(write=False)  # shared by every wrench read without contact (immutable)
+
+
+def _no_contact(ncon: int) -> tuple[float, float, float]:
+    return 0.0, 0.0, 0.0
+
+
+def _with_friction(
+    read: Callable[[int], tuple[float, float, float]], friction: FloatArray
+) -> Callable[[int], tuple[float, float, float]]:
+    """A force reading that adds the friction force of the last step to the contact's."""
+
+    def read_with(ncon: int) -> tuple[float, float, float]:
+        fx, fy, fz = read(ncon)
+        a, b, c = friction.tolist()
+        return fx + a, fy + b, fz + c
+
+    return read_with
 
 
 class Plant(PlantActuators):
@@ -93,6 +112,9 @@ class Plant(PlantActuators):
             raise ConfigError("params", cfg.params, "the tip and obstacle geoms need condim 1")
         if np.any(m.pair_dim != 1):
             raise ConfigError("params", cfg.params, "the tip-wall pair needs condim 1")
+        #: Coulomb μ of the surface, and the friction force on the tip of the last step [N]
+        self._mu = 0.0 if cfg.surface is None else float(cfg.surface.friction)
+        self._friction = np.zeros(3)
         for flag in DISABLE:
             m.opt.disableflags |= int(getattr(mujoco.mjtDisableBit, flag))
         quiet_stage_timers()  # MuJoCo's per-stage profiling clock: unread, ≈ 1.3 µs a cycle
@@ -101,7 +123,10 @@ class Plant(PlantActuators):
         self._link_geoms = [g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in link_bodies]
         self._kinematics_stale = False
         self._chain = ToolChain.from_model(m, self.robot.name)
-        self._forces: TipForceReader | None = None  # built at the first contact (its layout)
+        self._forces: TipForceReader | None = None
+        self._contact_read: Callable[[int], tuple[float, float, float]] = (
+            _no_contact  # built at the first contact (its layout)
+        )
         # Nominal values restored by reset().
         self._nominal = {
             "body_pos": m.body_pos.copy(),
@@ -149,7 +174,8 @@ class Plant(PlantActuators):
         m, d = self.model, self.data
         for name, value in self._nominal.items():
             getattr(m, name)[:] = value
-        mujoco.mj_resetData(m, d)
+        mujoco.mj_resetData(m, d)  # (also clears the applied forces: friction, pushes)
+        self._friction[:] = 0.0
         self.wall_x = self.config.wall_x
         self.set_wall(self.wall_x)
         d.qpos[:6] = q
@@ -182,7 +208,7 @@ class Plant(PlantActuators):
         ncon = d.ncon
         if ncon:
             w = np.zeros(6)
-            w[0], w[1], w[2] = self._tip_force(ncon)
+            w[0], w[1], w[2] = self._force_reader().read(ncon)
             w.setflags(write=False)
         else:
             w = _ZERO_WRENCH
@@ -193,13 +219,20 @@ class Plant(PlantActuators):
         return out
 
     def _tip_force(self, ncon: int) -> tuple[float, float, float]:
-        """The force on the tip (fx, fy, fz) [N] from the first ``ncon`` (≥ 1) contacts."""
-        return (self._forces or self._force_reader()).read(ncon)
+        """The contact force on the tip (fx, fy, fz) [N] from the first ``ncon`` (≥ 1) contacts."""
+        self._force_reader()
+        return self._contact_read(ncon)
 
     def _force_reader(self) -> TipForceReader:
-        """The contact-force reader, built from the current contacts the first time (ncon ≥ 1)."""
+        """The force sensor's reader, built from the current contacts the first time (ncon ≥ 1).
+
+        Its ``read`` is the contact force, plus the friction force on a surface with friction.
+        """
         if self._forces is None:
             self._forces = TipForceReader(self.data, self._tip_geom)
+            self._contact_read = self._forces.read
+            if self._mu > 0.0:
+                self._forces.read = _with_friction(self._forces.read, self._friction)
         return self._forces
 
     def recording(self, n: int) -> Recording:
@@ -215,11 +248,46 @@ class Plant(PlantActuators):
 
         The motors' ``ctrlrange`` (= ±torque limit) makes MuJoCo clip the command; one
         ``mj_step`` call runs all the period's physics steps (no Python per physics step). The
-        poses are brought up to date with the new state when next asked for.
+        poses are brought up to date with the new state when next asked for. On a surface
+        with friction, the friction force of the step is set first (:meth:`_apply_friction`).
         """
         self._ctrl[:] = tau
+        if self._mu > 0.0:
+            self._apply_friction()
         mujoco.mj_step(self.model, self.data, nstep=self._n)
         self._kinematics_stale = True
+
+    def _apply_friction(self) -> None:
+        """Coulomb friction of the surface on the tip (and back on the surface) for one step.
+
+        F = −μ f_n v_t / max(‖v_t‖, :data:`FRICTION_SLIP_SPEED`), with f_n the contact's normal
+        force and v_t the tip's velocity along the surface, both at the step's start; it acts
+        at the tool point (its moment about the tool point, r n × F, is left out), and its
+        reaction on the surface's body. The force sensor reads the contact's normal force plus
+        this force. Below the slip speed friction is viscous (regularised Coulomb): one
+        evaluation per control period stays stable.
+        """
+        d, fr = self.data, self._friction
+        fr[:] = 0.0
+        if d.ncon:
+            f = np.asarray(self._tip_force(d.ncon))  # the surface's push on the tip [N]
+            fn = float(np.linalg.norm(f))
+            if fn > 0.0:
+                n = f / fn
+                twist = np.zeros(6)
+                mujoco.mj_objectVelocity(
+                    self.model, d, mujoco.mjtObj.mjOBJ_SITE, self._tip_site, twist, 0
+                )
+                v = twist[3:]
+                vt = v - (v @ n) * n
+                fr[:] = -self._mu * fn * vt / max(float(np.linalg.norm(vt)), FRICTION_SLIP_SPEED)
+        d.xfrc_applied[self._tip_body, :3] = fr
+        d.xfrc_applied[self._wall_body, :3] = -fr
+
+    @property
+    def friction_force(self) -> FloatArray:
+        """The friction force on the tip during the last step [N], base frame (a copy)."""
+        return self._friction.copy()
 
     def stepper(self) -> Callable[[FloatArray], None]:
         """:meth:`step` as a closure over the model, data and buffers (the loop's hot path).
@@ -234,6 +302,8 @@ class Plant(PlantActuators):
             mj_step(model, data, nstep=n)
             plant._kinematics_stale = True
 
+        if self._mu > 0.0:
+            return self.step  # friction: set every step
         return advance
 
     def _kinematics(self) -> None:
@@ -302,4 +372,12 @@ class Plant(PlantActuators):
         return float(self.data.qpos[self._wall_qpos])
 
 
-__all__ = ["DEFAULT_K_ENV", "DEFAULT_WALL_X", "Plant", "PlantConfig", "Recording", "build_mjcf"]
+__all__ = [
+    "DEFAULT_K_ENV",
+    "DEFAULT_WALL_X",
+    "FRICTION_SLIP_SPEED",
+    "Plant",
+    "PlantConfig",
+    "Recording",
+    "build_mjcf",
+]

@@ -7,6 +7,7 @@ that change the simulated world while the loop runs, as fault injection and camp
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -33,17 +34,28 @@ class PlantActuators:
     _kinematics_stale: bool
 
     def set_wall(self, x: float | None) -> None:
-        """Move the wall face to ``x`` along base X [m], or remove the wall (``None``).
+        """Move the wall face to ``x`` along its push direction [m], or remove it (``None``).
 
-        Removed, the wall is parked far away (its tip–wall pair then finds no contact).
+        The push direction is base +X for the paper's wall, the plane's inward normal for a
+        task's plane (``x`` = n·x of its face), and for a cylinder or sphere the inward normal
+        at the path's start (``x`` = its displacement from the task's place). Removed, the
+        wall is parked far away (its tip–wall pair then finds no contact).
         """
+        from sim.plant_model import mount_pose
+
         m = self.model
-        if x is None:
-            m.body_pos[self._wall_body, 0] = FAR
+        if x is not None and not math.isfinite(x):
+            raise ConfigError("wall_x", x, "must be finite [m] or None")
+        surface = self.config.surface
+        b = self._wall_body
+        if surface is None:
+            m.body_pos[b, 0] = FAR if x is None else x + WALL_THICKNESS / 2.0
+        elif surface.kind == "plane":
+            m.body_pos[b] = mount_pose(replace(self.config, wall_x=x))[0]
+        elif x is None:
+            m.body_pos[b] = (FAR, 0.0, 0.0)
         else:
-            if not math.isfinite(x):
-                raise ConfigError("wall_x", x, "must be finite [m] or None")
-            m.body_pos[self._wall_body, 0] = x + WALL_THICKNESS / 2.0
+            m.body_pos[b] = surface.origin - x * surface.normal
         self.wall_x = x
         self._kinematics_stale = True  # the wall geom's pose follows at the next forward pass
 

@@ -42,6 +42,7 @@ from controllers.robot import mjcf_robot
 from controllers.robot.interface import Robot
 from controllers.types import FloatArray
 from sim.errors import ConfigError
+from sim.tasks.surfaces import SurfaceGeometry
 
 #: Default contact (sensor/environment) stiffness K_E [N/m].
 DEFAULT_K_ENV = 1.0e4
@@ -132,6 +133,9 @@ class PlantConfig:
         timestep: Physics timestep [s], ≤ 0.5 ms.
         control_period: Control period [s], a whole number of timesteps.
         brake_damping: Joint damping while the brakes hold [N·m·s/rad].
+        surface: A task's surface (plane, cylinder, sphere) in place of the wall; its
+            stiffness and friction replace ``k_env`` and the frictionless contact, and
+            ``wall_x`` is then its offset along its push direction (see :func:`build_mjcf`).
     """
 
     params: str = "classic"
@@ -143,6 +147,7 @@ class PlantConfig:
     timestep: float = 5e-4
     control_period: float = 1e-3
     brake_damping: float = 1e5
+    surface: SurfaceGeometry | None = None
 
     def __post_init__(self) -> None:
         for name in ("k_env", "wall_mass", "tip_radius", "timestep", "control_period"):
@@ -215,18 +220,25 @@ def build_mjcf(config: PlantConfig, robot: Robot) -> str:
     assert world is not None
     ET.SubElement(world, "light", name="sun", pos="0 0 3", dir="0 0 -1", directional="true")
     k, m_e = config.k_env, config.wall_mass
+    if config.surface is not None:
+        k = config.surface.stiffness
     c = 2.0 * config.env_damping_ratio * math.sqrt(k * m_e)
-    x0 = (config.wall_x if config.wall_x is not None else FAR) + WALL_THICKNESS / 2.0
-    wall = ET.SubElement(world, "body", name="wall", pos=f"{x0!r} 0 0")
-    ET.SubElement(
-        wall, "joint", name="wall_slide", type="slide", axis="1 0 0", stiffness=repr(k),
-        damping=repr(c), springref="0",
-    )  # fmt: skip
-    ET.SubElement(
-        wall, "geom", name="wall", type="box", mass=repr(m_e), contype="0", conaffinity="0",
-        size=f"{WALL_THICKNESS / 2.0!r} {_WALL_HALF!r} {_WALL_HALF!r}",
-        rgba="0.6 0.7 0.9 0.5", condim="1", solref=_SOLREF, solimp=_SOLIMP,
-    )  # fmt: skip
+    if config.surface is None or config.surface.kind == "plane":
+        mount = mount_pose(config)
+        wall = ET.SubElement(world, "body", name="wall", pos=_vec(mount[0]))
+        if mount[1] is not None:
+            wall.set("quat", _vec(mount[1]))
+        ET.SubElement(
+            wall, "joint", name="wall_slide", type="slide", axis="1 0 0", stiffness=repr(k),
+            damping=repr(c), springref="0",
+        )  # fmt: skip
+        ET.SubElement(
+            wall, "geom", name="wall", type="box", mass=repr(m_e), contype="0", conaffinity="0",
+            size=f"{WALL_THICKNESS / 2.0!r} {_WALL_HALF!r} {_WALL_HALF!r}",
+            rgba="0.6 0.7 0.9 0.5", condim="1", solref=_SOLREF, solimp=_SOLIMP,
+        )  # fmt: skip
+    else:
+        _curved_surface(world, config.surface, k, c, m_e)
     ET.SubElement(
         world, "geom", name="obstacle", type="sphere", size="0.05", pos=f"{FAR!r} 0 0",
         contype="0", conaffinity="0", condim="1", solref="0.001 1", rgba="0.9 0.6 0.1 1",
@@ -243,6 +255,62 @@ def build_mjcf(config: PlantConfig, robot: Robot) -> str:
         solimp=_SOLIMP,
     )
     return ET.tostring(root, encoding="unicode")
+
+
+def _vec(v: ArrayLike) -> str:
+    return " ".join(repr(float(x)) for x in np.asarray(v, dtype=np.float64).reshape(-1))
+
+
+def _quat(R: FloatArray) -> FloatArray:
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, dtype=np.float64).reshape(9))
+    return q
+
+
+def mount_pose(config: PlantConfig) -> tuple[FloatArray, FloatArray | None]:
+    """The wall body's position and quaternion (None: unrotated) for ``config.wall_x``.
+
+    A plane's body frame has x along the push direction (into the plate), y along e_u and z
+    along e_v; the face lies at ``wall_x`` along the push direction, on the line through the
+    base origin. Without a surface the wall is the plane normal to base X.
+    """
+    offset = (config.wall_x if config.wall_x is not None else FAR) + WALL_THICKNESS / 2.0
+    surface = config.surface
+    if surface is None:
+        return np.array((offset, 0.0, 0.0)), None
+    push = -surface.normal
+    R = np.column_stack((push, surface.side, surface.axis))
+    return offset * push, None if np.array_equal(R, np.eye(3)) else _quat(R)
+
+
+def _curved_surface(
+    world: ET.Element, surface: SurfaceGeometry, k: float, c: float, m: float
+) -> None:
+    """A cylinder or sphere on slide joints spanning its normals (stiffness K_E each way).
+
+    A cylinder's normals span the plane normal to its axis: two springs there (its body's x,
+    y axes; z is the axis) give the stiffness K_E along every normal, as a sphere's three do.
+    """
+    a = surface.axis
+    if surface.kind == "cylinder":
+        R = np.column_stack((surface.side, surface.normal, a))
+        axes: tuple[str, ...] = ("1 0 0", "0 1 0")
+        half = surface.extent[1] + 0.05
+        size, kind = f"{surface.radius!r} {half!r}", "cylinder"
+    else:
+        R = np.eye(3)
+        axes = ("1 0 0", "0 1 0", "0 0 1")
+        size, kind = repr(surface.radius), "sphere"
+    body = ET.SubElement(world, "body", name="wall", pos=_vec(surface.origin), quat=_vec(_quat(R)))
+    for i, axis in enumerate(axes):
+        ET.SubElement(
+            body, "joint", name="wall_slide" if i == 0 else f"wall_slide{i + 1}", type="slide",
+            axis=axis, stiffness=repr(k), damping=repr(c), springref="0",
+        )  # fmt: skip
+    ET.SubElement(
+        body, "geom", name="wall", type=kind, mass=repr(m), contype="0", conaffinity="0",
+        size=size, rgba="0.6 0.7 0.9 0.5", condim="1", solref=_SOLREF, solimp=_SOLIMP,
+    )  # fmt: skip
 
 
 #: One joint of the chain: body offset in its parent (3,) [m], body rotation (3, 3), joint axis
@@ -347,5 +415,6 @@ __all__ = [
     "PlantConfig",
     "ToolChain",
     "build_mjcf",
+    "mount_pose",
     "quiet_stage_timers",
 ]

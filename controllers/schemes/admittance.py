@@ -15,7 +15,9 @@ from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 class AdmittanceController(SchemeBase):
     """Admittance control: a PID force compensator shifts the reference, a joint PD tracks it.
 
-    On the translational axes, with E = F_D − F (F the force the tool applies, −F_sensed)::
+    On the three translational axes, or, when the reference carries the surface normal n,
+    along n alone (X_C = n x_c, turning with the surface every step), with E = F_D − F (F the
+    force the tool applies, −F_sensed)::
 
         X_C = k_p E + k_i ∫E dt + k_d dE_f/dt        (eq. 9–10; E_f first-order filtered)
         X_ref = X_D + X_C                           (each component of X_C bounded)

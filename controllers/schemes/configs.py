@@ -160,13 +160,16 @@ class HybridConfig:
     """Hybrid position/force control (Fig. 3/6): PD in the position subspace, PI in the force one.
 
     S = diag(s_j) selects position control (s_j = 1) or force control (s_j = 0) per
-    translational axis of the base frame; orientation is always position-controlled. The
+    translational axis of the base frame; orientation is always position-controlled. A
+    reference that carries a surface normal n (:class:`controllers.types.CartesianReference`)
+    replaces ``force_axes`` with n at every step: S = I − n nᵀ. The
     force law is τ_f = J^T (I − S) [F_D + k_p E + k_i ∫E dt], E = F_D − F. Until the
     contact force exceeds ``contact_threshold`` the controller is a pure position
     controller whose target lies ``approach_depth`` beyond X_D along the desired force
     (§5: "switch to a pure position controller until the contact is established"). Contact
     is lost when the force stays below ``contact_threshold`` for ``contact_loss_time`` with
-    the tool more than ``contact_loss_distance`` short of X_D (knocked off the surface); the
+    the tool more than ``contact_loss_distance`` short of X_D (knocked off the surface), or
+    with no force asked for (F_D = 0 on the force axes: a retract from the surface); the
     controller then returns to that approach mode (the force axes have no position
     restoring term) until contact is established again. A force that vanishes with the tool
     at or beyond X_D (surface gone, sensor fault) is left to the monitors.

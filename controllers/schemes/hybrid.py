@@ -15,8 +15,10 @@ from controllers.types import CartesianReference, FloatArray, RobotState, Wrench
 class HybridController(SchemeBase):
     """Hybrid control: PD on the position subspace, PI on the force subspace, τ = τ_p + τ_f.
 
-    S = diag(s_x, s_y, s_z) from ``config.force_axes`` (s_j = 0 on a force axis); orientation
-    is position-controlled. After contact is established::
+    S = diag(s_x, s_y, s_z) from ``config.force_axes`` (s_j = 0 on a force axis), or, when the
+    reference carries the surface normal n at the contact point, S = I − n nᵀ, turning with
+    the surface every step; orientation is position-controlled. After contact is
+    established::
 
         X_m = S X + (I − S) X_D                 (measured position, force axes replaced, §4.2)
         θ_ref − θ_m = law(X_D, X_m)             (customary J⁻¹(X_D ⊖ X_m) = J⁻¹ S (X_D ⊖ X);
@@ -35,7 +37,9 @@ class HybridController(SchemeBase):
     the tool is more than ``contact_loss_distance`` short of X_D along F_D (knocked off the
     surface: the force subspace has no position restoring term), contact counts as lost: the
     force integral is cleared and the approach mode resumes until contact is established
-    again (§5: "switch to a pure position controller until the contact is established").
+    again (§5: "switch to a pure position controller until the contact is established"). So
+    does a reference that asks for no force (F_D = 0 on the force axes, a retract) once the
+    force has stayed below ``contact_threshold`` for ``contact_loss_time``.
 
     Args:
         robot: The controller's robot model (any :class:`~controllers.robot.interface.Robot`).

@@ -19,7 +19,9 @@ class ImpedanceController(SchemeBase):
 
         M ẍ_I + D ẋ_I + K x_I = −F + M ẍ_D + D ẋ_D + K x_D,   X_I(0) = X_D(0), Ẋ_I(0) = Ẋ_D(0)
 
-    with F the force the tool applies to the environment (= −F_sensed) and, per axis,
+    with F the force the tool applies to the environment (= −F_sensed) — on the three base
+    axes, or, when the reference carries the surface normal n, along n alone (x_I − x_D = n e,
+    the tangential target stiff), turning with the surface every step — and, per axis,
     K = M ω_n², D = 2 ζ ω_n M. It is integrated in the offset e = X_I − X_D
     (M ë + D ė + K e = −F) by semi-implicit Euler at the call interval. The orientation
     target is R_D (a point contact carries no moment). There is no force set-point: the

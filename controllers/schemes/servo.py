@@ -64,6 +64,9 @@ def target_pose(rotation: FloatArray, x: float, y: float, z: float) -> list[floa
 
 _array = np.array
 _empty = np.empty
+#: The compiled steps' "no surface normal" (the configured force axes apply).
+_NO_NORMAL = np.zeros(3)
+_NO_NORMAL.setflags(write=False)
 _NDARRAY = np.ndarray
 
 
@@ -155,9 +158,12 @@ class SchemeBase:
         tau = _empty(6)
         wa = w if type(w) is _NDARRAY else _array(w)
         rot = reference.rotation
+        nd = reference.normal
+        if nd is None:
+            nd = _NO_NORMAL
         status = self._kern(
             self._prm, self._st, state.q, state.dq, terms.M, terms.nle, terms.J, terms.T, wa,
-            reference.position, rot, reference.velocity, reference.wrench, dt, self._qref,
+            reference.position, rot, reference.velocity, reference.wrench, nd, dt, self._qref,
             tau, aux, ask,
         )  # fmt: skip
         if status != k.DONE:  # asks for what compiled code cannot do: answer, step again
@@ -167,7 +173,7 @@ class SchemeBase:
                 answer(self.law, status, aux, ask, J, rot, R_m, state.q)
                 status = self._kern(
                     self._prm, self._st, state.q, state.dq, terms.M, terms.nle, J, terms.T, wa,
-                    reference.position, rot, reference.velocity, reference.wrench, dt,
+                    reference.position, rot, reference.velocity, reference.wrench, nd, dt,
                     self._qref, tau, aux, ask,
                 )  # fmt: skip
             given = aux[k.A_HAS_QREF] != 0.0
