@@ -55,6 +55,7 @@ nav:
       - Robot models: robots.md
       - Control schemes: schemes.md
       - The paper's experiments: experiments.md
+      - Tasks: tasks.md
       - Monitors and the guard: monitors.md
       - Fault injection: faults.md
       - Safety records: records.md

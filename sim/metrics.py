@@ -139,7 +139,7 @@ __all__ = [
     "IN_CONTACT_N",
     "TRANSIENT_S",
     "compute_metrics",
-    "outcome",
     "orientation_error_deg",
+    "outcome",
     "position_error_m",
 ]

@@ -6,7 +6,7 @@ modified schemes that press on the surface, and writes from those runs:
 
 * ``docs/generated/curved.md``: converged % per scheme and start error, in physical units,
   and the median rms normal-force and path errors of the converged runs;
-* ``docs/generated/curved.json`` (every run's result) and ``docs/generated/curved.png``
+* ``docs/generated/curved.json`` (every run's result) and ``docs/figures/curved.png``
   (converged % against the start error, as the sweep's figure).
 
 Usage: ``python docs/_scripts/curved.py [--samples N] [--workers W] [--seed S]``
@@ -25,10 +25,11 @@ from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "docs" / "generated"
+FIGURE = ROOT / "docs" / "figures" / "curved.png"
 TASK = "cylinder-line"
 SCHEMES = ("customary-admittance", "modified-admittance", "customary-hybrid", "modified-hybrid")
-#: The pose levels run (of :data:`sim.campaign.LEVELS`): 5 cm, 15° … 20 cm, 60°.
-LEVELS_RUN = 4
+#: The pose levels run (of :data:`sim.campaign.LEVELS`): all six, 5 cm, 15° … 30 cm, 90°.
+LEVELS_RUN = 6
 
 
 def _rows(summary: dict[str, Any], levels: int, cell: Any) -> list[str]:
@@ -44,7 +45,10 @@ def _rows(summary: dict[str, Any], levels: int, cell: Any) -> list[str]:
 def _errors(c: dict[str, Any]) -> str:
     if c["median_force_error_n"] is None:
         return "n/a"
-    return f"{c['median_force_error_n']:.3f} N, {1000 * c['median_path_error_m']:.3f} mm"
+    return (
+        f"{c['median_peak_force_n']:.1f} N; {c['median_force_error_n']:.3f} N, "
+        f"{1000 * c['median_path_error_m']:.3f} mm"
+    )
 
 
 def table(summary: dict[str, Any], command: str) -> str:
@@ -68,7 +72,8 @@ def table(summary: dict[str, Any], command: str) -> str:
         *_rows(summary, len(mags), lambda c: f"{100 * c['converged_rate']:.0f} ({c['runs']})"),
         "",
         "(runs in brackets; starts outside the workspace are not run.) Median over the "
-        "converged runs of the rms normal-force error [N] and the rms path error [mm]:",
+        "converged runs of the peak contact force [N]; of the rms normal-force error [N] and "
+        "the rms path error [mm] in the steady part:",
         "",
         *head,
         *_rows(summary, len(mags), _errors),
@@ -106,8 +111,9 @@ def main() -> int:
             for s, cells in summary.items()
         }
     }
-    sweep_figure(rates, OUT / "curved.png", {"pose": LEVELS["pose"][:LEVELS_RUN]})
-    print(f"wrote {OUT / 'curved.md'}, curved.json, curved.png")
+    FIGURE.parent.mkdir(parents=True, exist_ok=True)
+    sweep_figure(rates, FIGURE, {"pose": LEVELS["pose"][:LEVELS_RUN]})
+    print(f"wrote {OUT / 'curved.md'}, curved.json and {FIGURE}")
     return 0
 
 

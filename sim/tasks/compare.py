@@ -78,13 +78,14 @@ def run_pose_sample(sample: PoseSample) -> dict[str, Any]:
 
 
 def summarise(results: list[dict[str, Any]]) -> dict[str, dict[int, dict[str, Any]]]:
-    """Per scheme and level: runs, converged and diverged rates, median errors of the converged."""
+    """Per scheme and level: runs, converged and diverged rates, the converged runs' medians."""
     out: dict[str, dict[int, dict[str, Any]]] = {}
     for r in results:
         if r.get("outside_workspace"):
             continue
         cell = out.setdefault(r["scheme"], {}).setdefault(
-            r["level"], {"runs": 0, "converged": 0, "diverged": 0, "force": [], "path": []}
+            r["level"],
+            {"runs": 0, "converged": 0, "diverged": 0, "force": [], "path": [], "peak": []},
         )
         cell["runs"] += 1
         cell["converged"] += int(r["converged"])
@@ -92,6 +93,7 @@ def summarise(results: list[dict[str, Any]]) -> dict[str, dict[int, dict[str, An
         if r["converged"]:
             cell["force"].append(r["rms_force_error_n"])
             cell["path"].append(r["rms_path_error_m"])
+            cell["peak"].append(r["peak_force_n"])
     for levels in out.values():
         for cell in levels.values():
             n = cell["runs"]
@@ -100,8 +102,9 @@ def summarise(results: list[dict[str, Any]]) -> dict[str, dict[int, dict[str, An
             cell["median_force_error_n"] = (
                 float(np.median(cell.pop("force"))) if cell["converged"] else None
             )
-            paths = cell.pop("path")
-            cell["median_path_error_m"] = float(np.median(paths)) if paths else None
+            for key, name in (("path", "median_path_error_m"), ("peak", "median_peak_force_n")):
+                values = cell.pop(key)
+                cell[name] = float(np.median(values)) if values else None
     return out
 
 

@@ -13,7 +13,7 @@ end for an endless circle). Waypoints bring their own timing (:class:`TimedCurve
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -68,6 +68,10 @@ class PathCurve:
     circle: tuple[float, float, float, float] | None = None
     spiral: tuple[float, float, float, float, float] | None = None
     _table: tuple[FloatArray, FloatArray] | None = None
+    _starts: FloatArray = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "_starts", np.array([s.start for s in self.segments]))
 
     @classmethod
     def line(cls, start: tuple[float, float], end: tuple[float, float]) -> PathCurve:
@@ -152,15 +156,17 @@ class PathCurve:
         return p, dp * dphi[:, None], ddp * (dphi * dphi)[:, None] + dp * ddphi[:, None]
 
     def _pieces(self, lam: FloatArray) -> Derivs:
-        starts = np.array([s.start for s in self.segments])
+        starts = self._starts
         idx = np.clip(np.searchsorted(starts, lam, side="right") - 1, 0, len(starts) - 1)
         n = lam.shape[0]
         p, d1, d2 = np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2))
-        for i, seg in enumerate(self.segments):
-            sel = idx == i
-            if not sel.any():
-                continue
+        first, last = (int(idx.min()), int(idx.max())) if n else (0, -1)
+        for i in range(first, last + 1):  # the pieces this block of parameters touches
+            seg = self.segments[i]
+            sel: slice | FloatArray = slice(None) if first == last else idx == i
             ds = np.clip(lam[sel] - seg.start, 0.0, seg.length)
+            if ds.size == 0:
+                continue
             if seg.kind == "line":
                 p[sel] = np.asarray(seg.a) + ds[:, None] * np.asarray(seg.b)
                 d1[sel] = seg.b
@@ -168,9 +174,9 @@ class PathCurve:
             r, a0 = seg.b
             ang = a0 + seg.turn * ds / r
             c, s = np.cos(ang), np.sin(ang)
-            p[sel] = np.stack((seg.a[0] + r * c, seg.a[1] + r * s), axis=1)
-            d1[sel] = seg.turn * np.stack((-s, c), axis=1)
-            d2[sel] = np.stack((-c, -s), axis=1) / r
+            p[sel, 0], p[sel, 1] = seg.a[0] + r * c, seg.a[1] + r * s
+            d1[sel, 0], d1[sel, 1] = -seg.turn * s, seg.turn * c
+            d2[sel, 0], d2[sel, 1] = -c / r, -s / r
         return p, d1, d2
 
 
@@ -208,6 +214,9 @@ def profile(
     """
     if math.isfinite(length) and rate * ramp > length:
         rate = length / ramp
+    end = ramp + (length - rate * ramp) / rate + ramp if math.isfinite(length) else math.inf
+    if t.size and float(t.min()) >= ramp and float(t.max()) <= end - ramp:  # cruising only
+        return rate * (0.5 * ramp + (t - ramp)), np.full(t.shape, rate), np.zeros(t.shape), end
     tau = t / ramp
     t2 = np.clip(tau, 0.0, 1.0) ** 2
     ti = np.clip(tau, 0.0, 1.0)
@@ -218,7 +227,6 @@ def profile(
     ddlam = rate * ds / ramp
     if not math.isfinite(length):
         return lam, dlam, ddlam, math.inf
-    end = ramp + (length - rate * ramp) / rate + ramp
     back = end - t  # the ramp down mirrors the ramp up
     tb = back / ramp
     tb2 = np.clip(tb, 0.0, 1.0) ** 2

@@ -196,14 +196,14 @@ class SurfaceTask:
             ddn = ddn + fr.n_u * ddu + fr.n_v * ddv
         # approach and retract: offsets along the normal
         dist, dur = self.approach[0], self.approach[1]
-        if dist > 0.0 and dur > 0.0:
+        if dist > 0.0 and dur > 0.0 and float(t.min()) < dur:
             s, ds, dds = smootherstep(t / dur)
             k, dk, ddk = dist * (1.0 - s), -dist * ds / dur, -dist * dds / (dur * dur)
             pos = pos + k[:, None] * n
             vel += dk[:, None] * n + k[:, None] * dn
             acc += ddk[:, None] * n
         force = self.force.at(progress)
-        if self.retract is not None:
+        if self.retract is not None and float(t.max()) > self.path_end:
             rd, rt = self.retract
             s, ds, dds = smootherstep((t - self.path_end) / rt)
             pos = pos + (rd * s)[:, None] * n
