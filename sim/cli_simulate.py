@@ -1,4 +1,4 @@
-"""``forceguard simulate``: run the paper's circle task with one scheme (or all six).
+"""``forceguard simulate``: the paper's circle task, or a task file, with one scheme (or all six).
 
 For each scheme it writes, under ``OUT/<scheme>/``: ``circle.png`` (the path on the Y–Z plane
 with the contact force along it, Figs 8–10), ``force.png`` (force vs time, Figs 11–13),
@@ -7,7 +7,10 @@ a list when ``--scheme all``). ``--fault SPEC`` (repeatable) injects faults from
 :mod:`sim.faults`; ``--guard`` wraps the controller in :func:`monitors.guard` with
 :func:`sim.guarding.guard_monitors` (the default monitors, configured for the arm), and the
 metrics then carry ``events`` and ``safe_state``. ``--robot NAME`` runs a built-in arm, its
-plant and task placed by :func:`sim.workspace.setup`.
+plant and task placed by :func:`sim.workspace.setup`. ``--task NAME|FILE`` runs a built-in
+task or a task file instead (:mod:`sim.tasks`: its surface in the plant, its metrics in the
+surface's terms, ``path.png``), refused before the run when the arm cannot follow it;
+``--friction MU`` replaces its surface's Coulomb friction.
 
 Importing this module is cheap (the plugin registry imports it): MuJoCo, Pinocchio and
 matplotlib are loaded by the handler.
@@ -118,6 +121,22 @@ def load_task_argument(value: str | None) -> Any:
         return load_task(value)
     except TaskFileError as exc:
         raise UsageError(str(exc)) from None
+
+
+def task_duration(task: Any, scheme: str, robot: Any) -> float | None:
+    """The nominal duration [s] of a task file's run (None: the paper's circle, or no task)."""
+    if task is None:
+        return None
+    from controllers.schemes.factory import parse_scheme
+    from sim.errors import SimError
+    from sim.tasks import build_task
+    from sim.workspace import site_for
+
+    try:
+        built = build_task(task, parse_scheme(scheme)[1], robot, site_for(robot), check=False)
+    except SimError as exc:
+        raise UsageError(str(exc)) from None
+    return built.nominal_duration
 
 
 def parse_friction(value: str | None, task: Any) -> float | None:
@@ -268,21 +287,23 @@ def _summary(m: dict[str, Any]) -> str:
         return "n/a" if v is None else format(v, fmt)
 
     if "task" in m:
-        return (
+        line = (
             f"{m['scheme']:<22} {m['task']}: rms path {num('rms_path_error_m', '.2e')} m  "
             f"rms force err {num('rms_force_error_n', '.3f')} N  "
             f"rms tangential {num('rms_tangential_force_n', '.3f')} N  "
             f"friction {num('mean_friction_force_n', '.3f')} N  peak {num('peak_force_n', '.1f')} N"
             f"  diverged {m['diverged']}  converged {m['converged']}"
         )
+    else:
+        line = (
+            f"{m['scheme']:<22} rms radial {num('rms_radial_error_m', '.2e')} m  "
+            f"rms force err {num('rms_force_error_n', '.3f')} N  "
+            f"peak {num('peak_force_n', '.1f')} N  "
+            f"contact at {num('time_to_contact_s', '.3f')} s  "
+            f"contact {num('contact_fraction', '.3f')}  "
+            f"diverged {m['diverged']}"
+        )
 
-    line = (
-        f"{m['scheme']:<22} rms radial {num('rms_radial_error_m', '.2e')} m  "
-        f"rms force err {num('rms_force_error_n', '.3f')} N  peak {num('peak_force_n', '.1f')} N  "
-        f"contact at {num('time_to_contact_s', '.3f')} s  "
-        f"contact {num('contact_fraction', '.3f')}  "
-        f"diverged {m['diverged']}"
-    )
     if "safe_state" in m:
         line += f"  safe_state {m['safe_state']} ({len(m['events'])} events)"
     return line
@@ -322,9 +343,9 @@ def handle(args: argparse.Namespace) -> int:
 
     robot = arm(parse_robot(args.robot))
     check_settings(schemes, settings, robot)
-    check_faults(args.fault, schemes, duration)
     task = load_task_argument(args.task)
     friction = parse_friction(args.friction, task)
+    check_faults(args.fault, schemes, duration or task_duration(task, schemes[0], robot))
     out = Path(args.out)
     results = []
     for scheme in schemes:
@@ -360,10 +381,11 @@ def register(subparsers: Any) -> None:
     """Add ``simulate`` to the ``forceguard`` command line."""
     p = subparsers.add_parser(
         "simulate",
-        help="run the circle task with one of the six schemes; figures, trace, metrics",
+        help="run the circle task or a task file with one of the six schemes; figures, metrics",
         description=(
-            "Run the paper's circle task with one scheme (or all six); write OUT/<scheme>/"
-            "{circle.png, force.png, trace.npz, metrics.json} and print the metrics."
+            "Run the paper's circle task, or a task file (--task), with one scheme (or all six); "
+            "write OUT/<scheme>/{circle.png, force.png (path.png for a task file), trace.npz, "
+            "metrics.json} and print the metrics."
         ),
     )
     p.add_argument(
@@ -414,4 +436,5 @@ __all__ = [
     "parse_schemes",
     "register",
     "run_scheme",
+    "task_duration",
 ]
