@@ -53,6 +53,9 @@ ABOUT = {
     "with and without `--out` (figures and trace written), beside the closed loop alone timed "
     "in its own process; `cli_over_loop` is their ratio in the same run (1: the command adds "
     "nothing per simulated second).",
+    "bench_tasks": "A task's reference per control cycle (median per reference of a block of "
+    "the loop's size [µs]) for every built-in task, beside the paper's circle task object, and "
+    "the closed loop's real-time factor (modified hybrid, Puma 560) on each built-in task.",
     "bench_fta": "Fault-tree analysis of the Open-PSA benchmark trees (exact probability, "
     "minimal cut sets, importance) [s], against the `faultree` package in the same run.",
 }

@@ -1,4 +1,4 @@
-"""``forceguard simulate``: run the paper's circle task with one scheme (or all six).
+"""``forceguard simulate``: the paper's circle task, or a task file, with one scheme (or all six).
 
 With ``--out OUT`` it writes, for each scheme, under ``OUT/<scheme>/``: ``circle.png`` (the
 path on the Y–Z plane with the contact force along it, Figs 8–10), ``force.png`` (force vs time,
@@ -8,6 +8,9 @@ the metrics (``--json``: as one JSON document, a list when ``--scheme all``). ``
 :func:`monitors.guard` with :func:`sim.guarding.guard_monitors` (the default monitors,
 configured for the arm), and the metrics then carry ``events`` and ``safe_state``.
 ``--robot NAME`` runs a built-in arm, its plant and task placed by :func:`sim.workspace.setup`.
+``--task NAME|FILE`` runs a built-in task or a task file instead (:mod:`sim.tasks`: its surface
+in the plant, its metrics in the surface's terms, ``path.png``), refused before the run when the
+arm cannot follow it; ``--friction MU`` replaces its surface's Coulomb friction.
 
 Importing this module is cheap (the plugin registry imports it): MuJoCo, Pinocchio and
 matplotlib are loaded by the handler.
@@ -100,6 +103,58 @@ def add_robot_argument(p: argparse.ArgumentParser) -> None:
     )
 
 
+def add_task_argument(p: argparse.ArgumentParser) -> None:
+    """``--task NAME|FILE``: a built-in task (``forceguard tasks``) or a task file."""
+    p.add_argument(
+        "--task",
+        metavar="NAME|FILE",
+        help="built-in task (see `forceguard tasks`) or a task file (default: the paper's circle)",
+    )
+
+
+def load_task_argument(value: str | None) -> Any:
+    """The task file of ``--task`` (None: the paper's circle); a bad file is a UsageError."""
+    if value is None:
+        return None
+    from sim.tasks import TaskFileError, load_task
+
+    try:
+        return load_task(value)
+    except TaskFileError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def task_duration(task: Any, scheme: str, robot: Any) -> float | None:
+    """The nominal duration [s] of a task file's run (None: the paper's circle, or no task)."""
+    if task is None:
+        return None
+    from controllers.schemes.factory import parse_scheme
+    from sim.errors import SimError
+    from sim.tasks import build_task
+    from sim.workspace import site_for
+
+    try:
+        built = build_task(task, parse_scheme(scheme)[1], robot, site_for(robot), check=False)
+    except SimError as exc:
+        raise UsageError(str(exc)) from None
+    return built.nominal_duration
+
+
+def parse_friction(value: str | None, task: Any) -> float | None:
+    """``--friction MU``: a number ≥ 0, only with ``--task``."""
+    if value is None:
+        return None
+    if task is None:
+        raise UsageError("--friction needs --task (the paper's wall is frictionless)")
+    try:
+        mu = float(value)
+    except ValueError:
+        mu = math.nan
+    if not (math.isfinite(mu) and mu >= 0.0):
+        raise UsageError(f"invalid --friction {value!r}; valid: a number ≥ 0")
+    return mu
+
+
 def check_settings(
     schemes: tuple[str, ...], settings: dict[str, float | bool], robot: Any = None
 ) -> None:
@@ -130,6 +185,8 @@ def run_scheme(
     video: Path | None = None,
     still: bool = False,
     presence: bool = False,
+    task: Any = None,
+    friction: float | None = None,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -149,6 +206,8 @@ def run_scheme(
         presence: The cell's presence input is on for the whole run (a person may be in the
             working area): with the guard, the TCP speed is limited to the ISO 10218-1
             reduced speed, 250 mm/s (SF-REDUCED-SPEED).
+        task: A task file (:func:`sim.tasks.load_task`); the paper's circle when None.
+        friction: Coulomb μ of the task's surface, replacing the file's (with ``task``).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -158,9 +217,20 @@ def run_scheme(
     from sim.metrics import compute_metrics
     from sim.workspace import scheme_settings, setup
 
-    plant, task = setup(scheme, robot)
+    if task is not None:
+        from sim.tasks.build import setup_surface_task, surface_scheme_settings
+        from sim.workspace import arm
+
+        loaded = task
+        plant, task = setup_surface_task(
+            loaded, scheme, arm(robot) if isinstance(robot, str) else robot, friction=friction
+        )
+        fixed: dict[str, Any] = surface_scheme_settings(task)
+    else:
+        plant, task = setup(scheme, robot)
+        fixed = scheme_settings(task)
     model: Any = plant.robot  # any Robot; the schemes' own protocol is narrower in its typing
-    controller: Any = make_scheme(scheme, model, **{**scheme_settings(task), **(settings or {})})
+    controller: Any = make_scheme(scheme, model, **{**fixed, **(settings or {})})
     hooks: Any = None
     if faults:
         from sim.faults import FaultSet, parse_fault_spec
@@ -188,7 +258,13 @@ def run_scheme(
         plant, controller, task, duration or task.nominal_duration, hooks, scheme=scheme
     )
     stopped = guarded is not None and guarded.safe_state.name.startswith("STOP")
-    metrics = compute_metrics(trace, task, stopped=stopped)
+    surface_task = not hasattr(task, "center")
+    if surface_task:
+        from sim.tasks.metrics import surface_metrics
+
+        metrics = surface_metrics(trace, task, stopped=stopped)
+    else:
+        metrics = compute_metrics(trace, task, stopped=stopped)
     if faults:
         metrics["faults"] = list(faults)
     if settings:
@@ -206,7 +282,11 @@ def run_scheme(
     if folder is not None:
         folder.mkdir(parents=True, exist_ok=True)
         files["trace"] = str(trace.save(folder / "trace.npz"))
-        if figures:
+        if figures and surface_task:
+            from sim.tasks.metrics import surface_figure
+
+            files["path"] = str(surface_figure(trace, task, folder / "path.png"))
+        elif figures:
             from sim.plots import circle_figure, force_figure
 
             files["circle"] = str(circle_figure(trace, task, folder / "circle.png"))
@@ -243,13 +323,24 @@ def _summary(m: dict[str, Any]) -> str:
         v = m.get(key)
         return "n/a" if v is None else format(v, fmt)
 
-    line = (
-        f"{m['scheme']:<22} rms radial {num('rms_radial_error_m', '.2e')} m  "
-        f"rms force err {num('rms_force_error_n', '.3f')} N  peak {num('peak_force_n', '.1f')} N  "
-        f"contact at {num('time_to_contact_s', '.3f')} s  "
-        f"contact {num('contact_fraction', '.3f')}  "
-        f"diverged {m['diverged']}"
-    )
+    if "task" in m:
+        line = (
+            f"{m['scheme']:<22} {m['task']}: rms path {num('rms_path_error_m', '.2e')} m  "
+            f"rms force err {num('rms_force_error_n', '.3f')} N  "
+            f"rms tangential {num('rms_tangential_force_n', '.3f')} N  "
+            f"friction {num('mean_friction_force_n', '.3f')} N  peak {num('peak_force_n', '.1f')} N"
+            f"  diverged {m['diverged']}  converged {m['converged']}"
+        )
+    else:
+        line = (
+            f"{m['scheme']:<22} rms radial {num('rms_radial_error_m', '.2e')} m  "
+            f"rms force err {num('rms_force_error_n', '.3f')} N  "
+            f"peak {num('peak_force_n', '.1f')} N  "
+            f"contact at {num('time_to_contact_s', '.3f')} s  "
+            f"contact {num('contact_fraction', '.3f')}  "
+            f"diverged {m['diverged']}"
+        )
+
     if "safe_state" in m:
         line += f"  safe_state {m['safe_state']} ({len(m['events'])} events)"
     return line
@@ -308,30 +399,40 @@ def handle(args: argparse.Namespace) -> int:
     schemes = parse_schemes(args.scheme)
     duration = parse_duration(args.duration)
     settings = parse_settings(args.set)
+    from sim.errors import SimError
     from sim.workspace import arm
 
     robot = arm(parse_robot(args.robot))
     check_settings(schemes, settings, robot)
-    check_faults(args.fault, schemes, duration)
+    task = load_task_argument(args.task)
+    friction = parse_friction(args.friction, task)
+    check_faults(args.fault, schemes, duration or task_duration(task, schemes[0], robot))
     out = None if args.out is None else Path(args.out)
     video = check_video(args.video, schemes)
     if args.still and out is None:
         raise UsageError("--still writes OUT/<scheme>/still.png; valid: with --out OUT")
     results = []
     for scheme in schemes:
-        m = run_scheme(
-            scheme,
-            out,
-            settings=settings,
-            duration=duration,
-            faults=tuple(args.fault or ()),
-            use_guard=args.guard,
-            seed=args.seed,
-            robot=robot,
-            video=video,
-            still=args.still,
-            presence=args.presence,
-        )
+        try:
+            m = run_scheme(
+                scheme,
+                out,
+                settings=settings,
+                duration=duration,
+                faults=tuple(args.fault or ()),
+                use_guard=args.guard,
+                seed=args.seed,
+                robot=robot,
+                video=video,
+                still=args.still,
+                presence=args.presence,
+                task=task,
+                friction=friction,
+            )
+        except SimError as exc:  # a task the arm cannot do, a bad waypoint file: before the run
+            if task is None:
+                raise
+            raise UsageError(str(exc)) from None
         results.append(m)
         if not args.json:
             print(_summary(m))
@@ -347,11 +448,11 @@ def register(subparsers: Any) -> None:
     """Add ``simulate`` to the ``forceguard`` command line."""
     p = subparsers.add_parser(
         "simulate",
-        help="run the circle task with one of the six schemes; figures, trace, metrics",
+        help="run the circle task or a task file with one of the six schemes; figures, metrics",
         description=(
-            "Run the paper's circle task with one scheme (or all six) and print the metrics; "
-            "with --out OUT, also write OUT/<scheme>/"
-            "{circle.png, force.png, trace.npz, metrics.json}."
+            "Run the paper's circle task, or a task file (--task), with one scheme (or all six) "
+            "and print the metrics; with --out OUT, also write OUT/<scheme>/{circle.png, "
+            "force.png (path.png for a task file), trace.npz, metrics.json}."
         ),
     )
     p.add_argument(
@@ -396,6 +497,12 @@ def register(subparsers: Any) -> None:
         help="the cell's presence input is on (a person may be in the working area): with "
         "--guard the TCP speed is limited to 250 mm/s (ISO 10218-1 reduced speed)",
     )
+    add_task_argument(p)
+    p.add_argument(
+        "--friction",
+        metavar="MU",
+        help="Coulomb friction μ of the task's surface, replacing the file's (with --task)",
+    )
     add_robot_argument(p)
     add_set_argument(
         p, "scheme configuration override, e.g. ki=0.002 or pd_omega_n=40 (repeatable)"
@@ -407,12 +514,16 @@ __all__ = [
     "MAX_DURATION",
     "UsageError",
     "add_robot_argument",
+    "add_task_argument",
     "check_faults",
     "check_video",
     "handle",
+    "load_task_argument",
     "parse_duration",
+    "parse_friction",
     "parse_robot",
     "parse_schemes",
     "register",
     "run_scheme",
+    "task_duration",
 ]
