@@ -94,6 +94,12 @@ fault_kinds:
 - wall_removed
 - obstacle
 - payload
+- encoder2_offset
+- torque_sensor_bias
+- sto_stuck
+- brake_not_holding
+- controller_hang
+- power_loss
 sources:
 - IEC 61882:2016 (HAZOP guidewords, Tables 1-2)
 - IEC 60812:2018 (FMEA worksheet)

@@ -29,6 +29,13 @@ before the controller. Each monitor's fast path is its own ``quick`` (None for a
 the verdict); a pass is kept as data and its :class:`~monitors.verdict.Verdict` built
 (``passed``) when :attr:`GuardedController.verdicts` is read. What a monitor means to the guard
 is declared by the monitor (``compares_reference``, ``checks_sensor``), never looked up by id.
+
+The safety outputs: given ``actuators`` (:mod:`monitors.actuators`), the guard switches safe
+torque off and the brakes itself at every step, so a stop that removes torque reaches the
+drives whatever the loop does with the returned torque. With ``channels=2`` it is the
+monitoring channel (:mod:`monitors.second_channel`): its observation comes from its own
+readings, it cross-monitors them against the controller's, and it switches both STO and brake
+channels.
 """
 
 from __future__ import annotations
@@ -50,6 +57,7 @@ from controllers.types import (
     StepTerms,
     Wrench,
 )
+from monitors.actuators import Actuators, SafeOutputs, safe_outputs
 from monitors.base import Monitor
 from monitors.channel import Configured, checked_arguments, own_model
 from monitors.containment import OutputCheck
@@ -60,6 +68,7 @@ from monitors.observation import Observation, ObservationBuilder
 from monitors.reactions import GuardConfig
 from monitors.runner import MonitorRunner, Results
 from monitors.safe_state import SafeStateMachine
+from monitors.second_channel import SecondChannel, checked_io
 from monitors.verdict import Event, Reaction, SafeState, Verdict
 
 _REACTION = operator.itemgetter(2)  # Verdict.reaction
@@ -76,6 +85,8 @@ class GuardedController:
         model: The guard's own robot model (a copy of the one it was given).
         shares_model: Whether the observation uses the controller's own model terms
             (``share_model=True``, the common-cause opt-in); False by default.
+        actuators: Where the guard switches STO and the brakes (None: nowhere; the caller
+            must then apply :attr:`outputs` itself).
     """
 
     def __init__(
@@ -84,6 +95,7 @@ class GuardedController:
         monitors: Iterable[Monitor],
         kinematics: Robot,
         config: GuardConfig | None = None,
+        actuators: Actuators | None = None,
     ) -> None:
         cfg = config or GuardConfig()
         mons = checked_arguments(controller, monitors, kinematics, cfg)
@@ -120,6 +132,11 @@ class GuardedController:
         self._strict_trip: Event | None = None
         #: The torque the output check let out unchanged and its values (for the residual)
         self._sent: tuple[FloatArray | None, list[float]] = (None, [])
+        self.actuators = checked_io(actuators, cfg.channels)
+        self._second = (
+            SecondChannel(self.actuators, self.monitors) if cfg.channels == 2 else None  # type: ignore[arg-type]
+        )
+        self._outputs = safe_outputs(True, cfg.channels)
         self._clear_latch()
 
     # ---- the controller interface -------------------------------------------------------
@@ -176,10 +193,32 @@ class GuardedController:
         """True once the brakes should hold the joints (whenever torque is removed)."""
         return not self._sm.torque_on
 
+    @property
+    def outputs(self) -> SafeOutputs:
+        """The safety outputs of the latest step (drive power, brakes, channels)."""
+        return self._outputs
+
     def compute(
         self, state: RobotState, reference: CartesianReference, wrench: Wrench
     ) -> FloatArray:
-        """Torque command, shape (6,) [N·m]: always finite, within the torque limits."""
+        """Torque command, shape (6,) [N·m]: always finite, within the torque limits.
+
+        With ``actuators``, the step's safety outputs (STO, brakes) are switched before it
+        returns, also when it raises (``strict``).
+        """
+        try:
+            return self._compute(state, reference, wrench)
+        finally:
+            if self.actuators is not None:
+                out = safe_outputs(self._sm.torque_on, self.guard_config.channels)
+                self._outputs = out
+                self.actuators.actuate(out)
+                if self._second is not None:
+                    self._second.heartbeat()
+
+    def _compute(
+        self, state: RobotState, reference: CartesianReference, wrench: Wrench
+    ) -> FloatArray:
         try:
             tau = self._step(state, reference, wrench)
         except MonitorTripped:
@@ -247,7 +286,9 @@ class GuardedController:
         return terms
 
     def _step(self, state: RobotState, reference: CartesianReference, wrench: Wrench) -> FloatArray:
-        q, dq = state.q, state.dq
+        # the state judged: the controller's, or the monitoring channel's own readings
+        own = state if self._second is None else self._second.observe(state, self._outputs)
+        q, dq = own.q, own.dq
         ql, dql, wl = q.tolist(), dq.tolist(), wrench.vector.tolist()
         finite = math.isfinite(sum(ql) + sum(dql) + sum(wl))
         sm = self._sm
@@ -260,7 +301,7 @@ class GuardedController:
             except Exception as e:  # judged below, as _call would
                 out, exc = None, e
             obs = self._builder.assemble(
-                state, reference, wrench, ql, dql, wl, self._terms(q, dq), finite
+                own, reference, wrench, ql, dql, wl, self._terms(q, dq), finite
             )
             results = self._runner.run(obs)
             self._pending = (results, obs)
@@ -271,7 +312,7 @@ class GuardedController:
             if not sm.state:  # still RUN: the early call is the step's
                 return self._send(obs, out, exc)
         else:
-            obs = self._builder.assemble(state, reference, wrench, ql, dql, wl, None, finite)
+            obs = self._builder.assemble(own, reference, wrench, ql, dql, wl, None, finite)
             results = self._runner.run(obs)
             self._pending = (results, obs)
             self._acting = None
@@ -374,6 +415,7 @@ def guard(
     kinematics: Robot,
     control_period: float = 1e-3,
     strict: bool = False,
+    actuators: Actuators | None = None,
     **options: Any,
 ) -> GuardedController:
     """Wrap ``controller`` in ``monitors``.
@@ -386,15 +428,20 @@ def guard(
             guard evaluates its own copy of it.
         control_period: Nominal control period [s].
         strict: Raise :class:`monitors.MonitorTripped` on every stop.
+        actuators: Where the guard switches safe torque off and the brakes every step (the
+            plant, or a user's interface to the drives; :class:`monitors.actuators.Actuators`).
+            Without it the guard only returns torque and the caller must apply
+            :attr:`GuardedController.outputs` itself, or a stop's brakes are lost.
         **options: Other :class:`monitors.reactions.GuardConfig` fields: ``share_model=True``
             (the common-cause opt-in: the observation from the controller's own model terms),
-            ``finite_check=False`` (the mutation proof's switch for SF-FINITE), …
+            ``finite_check=False`` (the mutation proof's switch for SF-FINITE), ``channels=2``
+            (the guard as the monitoring channel; needs ``actuators``), …
 
     Returns:
         The guarded controller.
     """
     config = GuardConfig(control_period=control_period, strict=strict, **options)
-    return GuardedController(controller, monitors, kinematics, config)
+    return GuardedController(controller, monitors, kinematics, config, actuators)
 
 
 __all__ = ["GuardedController", "events_to_json", "guard"]

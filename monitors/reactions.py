@@ -94,6 +94,15 @@ class GuardConfig:
         model_residual: Whether the observation carries the model residual of the sensed
             wrench (default True). False only for hand-made states that need not obey the
             rigid-body model (tests); never in operation.
+        channels: The architecture (default 1). 1: the guard judges the readings the
+            controller is given, and switches the safety outputs (STO, brakes) on channel A
+            only, when it has ``actuators``. 2: the guard is the monitoring channel
+            (:mod:`monitors.second_channel`): it judges its own readings from its
+            ``actuators`` (second encoders, joint torque sensors, the drives' feedback),
+            cross-monitors them against the controller's, switches both STO and both brake
+            channels and sends the drives' watchdog a heartbeat every step; it needs
+            ``actuators`` that implement :class:`monitors.second_channel.SafetyIO`, and
+            excludes ``share_model``.
     """
 
     control_period: float = 1e-3
@@ -112,6 +121,7 @@ class GuardConfig:
     finite_check: bool = True
     share_model: bool = False
     model_residual: bool = True
+    channels: int = 1
 
     def __post_init__(self) -> None:
         duration("GuardConfig.control_period", self.control_period)
@@ -139,6 +149,12 @@ class GuardConfig:
         for name in ("share_model", "model_residual"):
             if not isinstance(getattr(self, name), bool):
                 raise InvalidLimit(f"GuardConfig.{name}", getattr(self, name), "a bool")
+        if self.channels not in (1, 2) or isinstance(self.channels, bool):
+            raise InvalidLimit("GuardConfig.channels", self.channels, "1 or 2")
+        if self.channels == 2 and self.share_model:
+            raise InvalidLimit(
+                "GuardConfig.share_model", self.share_model, "False with channels=2 (own model)"
+            )
 
 
 def hold_reference(obs: Observation) -> CartesianReference:

@@ -167,6 +167,7 @@ def run_scheme(
             guard_monitors(plant.robot),
             kinematics=plant.robot,
             control_period=plant.control_period,
+            actuators=plant,
         )
         controller = guarded
     trace = simulate(

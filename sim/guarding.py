@@ -7,6 +7,9 @@ cell geometry, the Puma 560's reach (from Corke's Robotics Toolbox model); for a
 (:func:`sim.workspace.shoulder_and_reach`): the workspace keep-in box (shoulder ± (R +
 :data:`BOX_MARGIN`) in x and y, from the base plane to R + :data:`BOX_MARGIN` above the
 shoulder) and the sensor monitor's residual lever arm (``residual_reach`` = R).
+
+``channels=2`` adds the monitoring channel's cross-monitoring checks
+(:func:`monitors.two_channel.channel_monitors`) for a guard built with ``channels=2``.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from controllers.robot.interface import Robot
 from monitors import default_monitors
 from monitors.base import Monitor
 from monitors.sensor import SensorSanityConfig, SensorSanityMonitor
+from monitors.two_channel import channel_monitors
 from monitors.workspace import WorkspaceConfig
 from sim.workspace import shoulder_and_reach
 
@@ -22,22 +26,26 @@ from sim.workspace import shoulder_and_reach
 BOX_MARGIN = 0.1
 
 
-def guard_monitors(robot: Robot) -> list[Monitor]:
-    """The default monitor set for ``robot`` in its cell.
+def guard_monitors(robot: Robot, channels: int = 1) -> list[Monitor]:
+    """The default monitor set for ``robot`` in its cell (and the channel checks for 2).
 
     The Puma family: :func:`monitors.default_monitors` as it is. Any other arm: the same set
     with the workspace box and the sensor's residual lever arm from the arm's reach (see the
     module docstring).
     """
+    extra = channel_monitors(robot) if channels == 2 else []
     if robot.family == "puma":
-        return default_monitors(robot)
+        return [*default_monitors(robot), *extra]
     (sx, sy, sz), reach = shoulder_and_reach(robot)
     r = reach + BOX_MARGIN
     box = WorkspaceConfig(lower=(sx - r, sy - r, 0.0), upper=(sx + r, sy + r, sz + r))
     sensor = SensorSanityMonitor(SensorSanityConfig(residual_reach=reach))
     return [
-        sensor if isinstance(m, SensorSanityMonitor) else m
-        for m in default_monitors(robot, workspace=box)
+        *(
+            sensor if isinstance(m, SensorSanityMonitor) else m
+            for m in default_monitors(robot, workspace=box)
+        ),
+        *extra,
     ]
 
 

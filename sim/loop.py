@@ -8,9 +8,12 @@ Each cycle (t = plant time)::
     if hooks.delivered(t):                      # else: controller not called, last torque kept
         τ = controller.compute(state, ref, wrench)   # a ControllersError counts as a lost cycle
     τ = hooks.command(t, τ)                     # actuator faults
-    plant.set_brakes(brakes_engaged); not torque_enabled → τ = 0   (power removed: STO)
     non-finite τ → 0 (counted)
-    plant.step(τ)
+    plant.step(τ)                               # no motor torque while the drives have no power
+
+The loop sends torque only. Safe torque off and the brakes are not the loop's business: a guard
+built with ``actuators=plant`` switches them on the plant itself at every step
+(:mod:`monitors.actuators`), so no loop, this one or a user's, can lose a stop.
 
 ``plant.state()``/``plant.wrench()`` are read through the plant's :class:`~sim.plant.Recording`
 (the same values, written once into the trace's rows); without hooks nothing else is recorded
@@ -145,7 +148,6 @@ def _run(
     j = nb = 0
     compute = controller.compute
     plant_step = plant.stepper()
-    flags = hasattr(controller, "brakes_engaged") or hasattr(controller, "torque_enabled")
     k = 0
     for k in range(n):
         t = data.time
@@ -184,12 +186,6 @@ def _run(
             delivered[k] = False
         if hooks is not None:
             tau = hooks.command(t, tau)
-        if flags:
-            # The brakes follow the controller every cycle (a successful reset releases them);
-            # with torque off the drives have no power, so no actuator fault can add torque.
-            plant.set_brakes(bool(getattr(controller, "brakes_engaged", False)))
-            if not getattr(controller, "torque_enabled", True):
-                tau = zero
         c = sum(tau.tolist())  # x − x is 0 for finite x, NaN otherwise (cheaper than τ·τ)
         if c - c != 0.0:
             nonfinite += 1

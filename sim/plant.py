@@ -10,8 +10,14 @@ described and built in :mod:`sim.plant_model`; its names are importable from her
 * **Faults and environment**: :meth:`Plant.set_wall`, :meth:`Plant.set_obstacle` (switches
   on the collision bits by which the obstacle touches the tip and the arm's links),
   :meth:`Plant.set_payload` (a point mass at the tool point, on the robot's side of the
-  sensor), :meth:`Plant.set_brakes` (joint damping ``brake_damping`` on all six joints),
-  :meth:`Plant.set_external_force`.
+  sensor), :meth:`Plant.set_external_force`.
+* **The drives' safety side** (:mod:`sim.plant_safety`): second encoders and joint torque
+  sensors (:meth:`Plant.safety_readings`), safe torque off on two channels
+  (:attr:`Plant.drive_powered`: no motor torque without power, whatever the command),
+  two-channel brakes (:meth:`Plant.set_brakes`, :meth:`Plant.actuate`: joint damping
+  ``brake_damping`` on each braked joint) and the drives' watchdog (:meth:`Plant.heartbeat`).
+  The plant implements :class:`monitors.second_channel.SafetyIO`: a guard given the plant as
+  its ``actuators`` switches STO and the brakes directly.
 
 Every array leaving the plant is a copy (MuJoCo's arrays are views into its buffers). Poses
 (``site_xpos``…) are brought up to date lazily after :meth:`Plant.step`, when first asked for.
@@ -43,6 +49,7 @@ from sim.plant_model import (
     build_mjcf,
     quiet_stage_timers,
 )
+from sim.plant_safety import PlantSafety
 from sim.plant_sensor import Recording, TipForceReader, tip_contact_force_check
 
 _new = object.__new__
@@ -50,7 +57,7 @@ _ZERO_WRENCH = np.zeros(6)
 _ZERO_WRENCH.setflags(write=False)  # shared by every wrench read without contact (immutable)
 
 
-class Plant(PlantActuators):
+class Plant(PlantActuators, PlantSafety):
     """The simulated robot, wall, tip and force sensor; owns simulated time.
 
     Args:
@@ -132,7 +139,7 @@ class Plant(PlantActuators):
         return self.config.control_period
 
     def reset(self, q0: ArrayLike, dq0: ArrayLike | None = None) -> None:
-        """Restore the nominal model (wall, no obstacle, no payload, brakes off) and set the state.
+        """Restore the nominal model (wall, no obstacle, no payload, healthy drives); set the state.
 
         Args:
             q0: Joint positions, shape (6,) [rad].
@@ -156,6 +163,7 @@ class Plant(PlantActuators):
         d.qvel[:6] = dq
         mujoco.mj_forward(m, d)
         self._kinematics_stale = False
+        self._reset_safety()
 
     def state(self) -> RobotState:
         """The true joint state (copied, read-only arrays)."""
@@ -215,11 +223,15 @@ class Plant(PlantActuators):
 
         The motors' ``ctrlrange`` (= ±torque limit) makes MuJoCo clip the command; one
         ``mj_step`` call runs all the period's physics steps (no Python per physics step). The
-        poses are brought up to date with the new state when next asked for.
+        poses are brought up to date with the new state when next asked for. Without drive
+        power (:attr:`drive_powered` False: STO, the watchdog, a supply loss) the motors give
+        no torque whatever ``tau`` is. Each step is a control cycle of the drives' watchdog.
         """
-        self._ctrl[:] = tau
+        self._ctrl[:] = tau if self._powered else 0.0
         mujoco.mj_step(self.model, self.data, nstep=self._n)
         self._kinematics_stale = True
+        if self._since_beat is not None:
+            self._tick_watchdog()
 
     def stepper(self) -> Callable[[FloatArray], None]:
         """:meth:`step` as a closure over the model, data and buffers (the loop's hot path).
@@ -230,9 +242,11 @@ class Plant(PlantActuators):
         mj_step = mujoco.mj_step
 
         def advance(tau: FloatArray) -> None:
-            ctrl[:] = tau
+            ctrl[:] = tau if plant._powered else 0.0
             mj_step(model, data, nstep=n)
             plant._kinematics_stale = True
+            if plant._since_beat is not None:
+                plant._tick_watchdog()
 
         return advance
 
@@ -243,7 +257,10 @@ class Plant(PlantActuators):
             self._kinematics_stale = False
 
     def applied_torque(self) -> FloatArray:
-        """The torque applied during the last step (the command clipped to the limits) [N·m]."""
+        """The torque applied during the last step (the command clipped to the limits) [N·m].
+
+        Zero without drive power (the motors deliver nothing, whatever was commanded).
+        """
         tau: FloatArray = np.clip(self.data.ctrl, -self._tau_max, self._tau_max)
         return tau
 

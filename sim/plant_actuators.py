@@ -1,4 +1,4 @@
-"""The plant's environment and fault actuators: wall, obstacle, payload, brakes, a push.
+"""The plant's environment and fault actuators: wall, obstacle, payload, a push.
 
 :class:`PlantActuators` is a part of :class:`sim.plant.Plant` (its base class): the methods
 that change the simulated world while the loop runs, as fault injection and campaigns do.
@@ -94,15 +94,6 @@ class PlantActuators:
         m, b = self.model, self._payload_body
         m.body_mass[b] = max(mass, 1e-9)
         m.body_inertia[b] = max(0.4 * mass * 0.03**2, 1e-12)  # a 3 cm solid sphere
-
-    def set_brakes(self, on: bool) -> None:
-        """Engage (high joint damping, implicit) or release the joint brakes."""
-        self.model.dof_damping[:6] = self.config.brake_damping if on else 0.0
-
-    @property
-    def brakes_on(self) -> bool:
-        """Whether the brakes are engaged."""
-        return bool(self.model.dof_damping[0] > 0.0)
 
     def set_external_force(self, force: ArrayLike | None) -> None:
         """Apply an external force [N] at the tool point, base frame (a push), or clear it.

@@ -1,7 +1,11 @@
 """Running one closed-loop fault case and measuring its :class:`Outcome`.
 
-Power removal (STO) is modelled as physics demands: once the guard removes torque, no
-actuator fault can add any (the drives have no power).
+The guard is built with the plant as its actuators: its stops switch the plant's safe torque
+off and brakes directly (one channel, or both with ``channels=2``), so once the drives have no
+power no actuator fault can add torque, and a stuck STO contact or brake output shows as it
+would. The plant's own watchdog and drive state are read every cycle: a stop the drives make
+on their own (the watchdog after a controller hang) counts as a detection, and the drives
+unpowered with every brake applied as a safe state.
 """
 
 from __future__ import annotations
@@ -46,6 +50,10 @@ class ScenarioLike(Protocol):
         """The fault spec of case ``seed`` and its onset [s]."""
         ...
 
+    def demand_spec(self, t0: float) -> str:
+        """The demand injected after a latent fault with onset ``t0`` ("" for none)."""
+        ...
+
 
 @dataclass(frozen=True)
 class Outcome:
@@ -75,6 +83,12 @@ class Outcome:
         nonfinite_torques: Cycles where the loop had to replace a non-finite torque.
         controller_errors: Cycles where the controller raised (lost cycles).
         diverged: Whether the loop stopped the run as diverged.
+        channels: The guard's architecture (1 or 2; 1 without the guard).
+        demand: The demand's fault spec after a latent fault ("" for none).
+        drift_after_power_off: Largest tool displacement from where it was when the drives
+            first lost power after the onset, over the rest of the run (0 if they never did):
+            a fall [m].
+        drive_powered_at_end: Whether the plant's drives had power at the end of the run.
     """
 
     kind: str
@@ -98,6 +112,10 @@ class Outcome:
     nonfinite_torques: int
     controller_errors: int
     diverged: bool
+    channels: int = 1
+    demand: str = ""
+    drift_after_power_off: float = 0.0
+    drive_powered_at_end: bool = True
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready mapping."""
@@ -106,15 +124,20 @@ class Outcome:
         return d
 
 
-class _PowerCut:
-    """Hooks wrapper: after the guard removes torque, actuator faults cannot add any."""
+class _DriveLog:
+    """Hooks wrapper: the plant's drive state (powered, every brake applied) each cycle."""
 
-    def __init__(self, hooks: FaultSet, guarded: Any) -> None:
+    def __init__(self, hooks: FaultSet) -> None:
         self.hooks = hooks
-        self.guarded = guarded
+        self.t: list[float] = []
+        self.powered: list[bool] = []
+        self.braked: list[bool] = []
 
     def plant(self, t: float, plant: Any) -> None:
         self.hooks.plant(t, plant)
+        self.t.append(t)
+        self.powered.append(plant.drive_powered)
+        self.braked.append(plant.brakes_on)
 
     def measurement(self, t: float, state: RobotState, wrench: Wrench) -> tuple[RobotState, Wrench]:
         return self.hooks.measurement(t, state, wrench)
@@ -126,10 +149,7 @@ class _PowerCut:
         return self.hooks.delivered(t)
 
     def command(self, t: float, tau: FloatArray) -> FloatArray:
-        out = self.hooks.command(t, tau)
-        if self.guarded is not None and not self.guarded.torque_enabled:
-            return np.zeros(6)
-        return out
+        return self.hooks.command(t, tau)
 
 
 class _Recorder:
@@ -149,14 +169,6 @@ class _Recorder:
 
     def reset(self) -> None:
         self.g.reset()
-
-    @property
-    def torque_enabled(self) -> bool:
-        return bool(self.g.torque_enabled)
-
-    @property
-    def brakes_engaged(self) -> bool:
-        return bool(self.g.brakes_engaged)
 
 
 _LOCAL = threading.local()  # one plant per thread: Dask workers run cases in threads
@@ -187,6 +199,7 @@ def run_scenario(
     guard_options: Mapping[str, Any] | None = None,
     without: Collection[str] = (),
     robot: str = "puma560",
+    channels: int = 1,
 ) -> Outcome:
     """Run one case: the scenario's scheme, its fault at the seeded onset, ``post`` s after.
 
@@ -196,7 +209,9 @@ def run_scenario(
     ``guard_options`` are :class:`monitors.GuardConfig` fields for the guard (e.g.
     ``contact_release=False``, to show a mitigation's effect). ``without`` names default
     monitors (``monitor_id``) left out of the guard, to measure what each one contributes
-    (``finite_values`` also switches the guard's own finite check off). Never raises for what
+    (``finite_values`` also switches the guard's own finite check off). ``channels=2`` runs
+    the guard as the monitoring channel (:func:`sim.guarding.guard_monitors` with the channel
+    checks, ``GuardConfig.channels=2``). Never raises for what
     happens in the loop: an escaping exception is recorded in :attr:`Outcome.exception`.
 
     Raises:
@@ -217,12 +232,14 @@ def run_scenario(
         sc = scenario
     spec, t0 = sc.spec(seed)
     fault = parse_fault_spec(spec)
+    demand = sc.demand_spec(t0)
+    faults = [fault] if not demand else [fault, parse_fault_spec(demand)]
     arm, plant, task = _context(sc.scheme, robot)
     plant.reset(task.q0)
     controller: Any = make_scheme(sc.scheme, arm, **scheme_settings(task))
     g = None
     if guarded:
-        monitors = guard_monitors(arm)
+        monitors = guard_monitors(arm, channels)
         unknown = set(without) - {m.monitor_id for m in monitors}
         if unknown:
             raise KeyError(f"no default monitor {', '.join(sorted(unknown))}")
@@ -230,10 +247,10 @@ def run_scenario(
         if "finite_values" in without:
             options["finite_check"] = False
         monitors = [m for m in monitors if m.monitor_id not in without]
-        g = guard(controller, monitors, kinematics=arm,
-                  control_period=plant.control_period, **options)  # fmt: skip
+        g = guard(controller, monitors, kinematics=arm, control_period=plant.control_period,
+                  actuators=plant, channels=channels, **options)  # fmt: skip
         controller = _Recorder(g)
-    hooks = _PowerCut(FaultSet([fault], seed=seed), g)
+    hooks = _DriveLog(FaultSet(faults, seed=seed))
     end = (t0 + sc.window if math.isfinite(sc.window) else t0) + post
     exception = ""
     try:
@@ -257,20 +274,42 @@ def run_scenario(
         running = np.array(
             [hist[float(x)][1] in ("RUN", "LIMIT") if float(x) in hist else True for x in t]
         )
+    torque_on = torque_on & np.array(hooks.powered[: len(t)], dtype=bool)
     active = after & (t < fault.t1)
     dev = np.linalg.norm(trace.tool_pos - trace.ref_pos, axis=1)
     dev_after = dev[after & torque_on]
     state, detected, safe = "", None, None
     events: tuple[tuple[float, str, str], ...] = ()
+    # the drives' own: their watchdog's trips, and unpowered with every brake applied
+    drive_t = np.array(hooks.t)
+    powered = np.array(hooks.powered, dtype=bool)
+    held = ~powered & np.array(hooks.braked, dtype=bool)
+    plant_events = [
+        (round(tt - t0, 6), what, "STOP0") for tt, what in plant.safety_events
+        if what == "plant_watchdog" and tt >= t0
+    ]  # fmt: skip
     if g is not None and isinstance(controller, _Recorder):
         state = g.safe_state.name
         evs = [e for e in g.events if e.t >= t0]
-        events = tuple((round(e.t - t0, 6), e.monitor_id, e.reaction.name) for e in evs)
+        events = tuple(
+            sorted([(round(e.t - t0, 6), e.monitor_id, e.reaction.name) for e in evs]
+                   + plant_events)
+        )  # fmt: skip
         detected = events[0][0] if events else None
         for tt, st, _ in controller.history:
             if tt >= t0 and st in sc.safe_states:
                 safe = tt - t0
                 break
+        at = np.flatnonzero((drive_t >= t0) & held)
+        if at.size and (safe is None or drive_t[at[0]] - t0 < safe):
+            safe = float(drive_t[at[0]] - t0)
+            state = state if state in sc.safe_states else "STOP0"
+    off = np.flatnonzero((drive_t >= t0) & ~powered)
+    drift = 0.0
+    if off.size:
+        k0 = int(np.searchsorted(t, drive_t[off[0]]))
+        if k0 < len(t):
+            drift = float(np.linalg.norm(trace.tool_pos[k0:] - trace.tool_pos[k0], axis=1).max())
     return Outcome(
         kind=sc.kind, scheme=sc.scheme, seed=seed, guarded=guarded, spec=spec, t0=t0,
         peak_force=float(force[after].max(initial=0.0)),
@@ -286,6 +325,8 @@ def run_scenario(
         exception=exception, nonfinite_torques=int(trace.nonfinite_torques),
         controller_errors=int(trace.controller_errors),
         diverged=not math.isnan(trace.diverged_at),
+        channels=channels if guarded else 1, demand=demand, drift_after_power_off=drift,
+        drive_powered_at_end=bool(plant.drive_powered),
     )  # fmt: skip
 
 

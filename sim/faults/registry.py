@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from sim.faults import effects as fx
+from sim.faults import effects_drives as fd
 from sim.faults import effects_world as fw
 from sim.faults.spec import Fault, FaultSpecError, split_spec
 
@@ -75,6 +76,7 @@ class FaultKind:
 
 
 _JOINT = FaultParam("joint", 2, "-", 1, 6, "joint number 1…6", integer=True)
+_CHANNEL = FaultParam("channel", 1, "-", 1, 2, "channel 1 (A) or 2 (B)", integer=True)
 
 
 def _k(
@@ -147,6 +149,27 @@ _KINDS = (
        FaultParam("damping", 300.0, "N·s/m", 0, 1e5, "contact damping")),
     _k("payload", "model", fw.Payload, "an unmodelled payload at the tool",
        "payload:mass=25@3-5", FaultParam("mass", 25.0, "kg", 0, 50, "extra mass")),
+    _k("encoder2_offset", "encoder", fd.Encoder2Offset,
+       "offset on one joint's second encoder (the monitoring channel's own reading)",
+       "encoder2_offset:joint=2,offset=0.15@3-4", _JOINT,
+       FaultParam("offset", 0.15, "rad", -math.pi, math.pi, "offset")),
+    _k("torque_sensor_bias", "force_sensor", fd.TorqueSensorBias,
+       "bias on one joint torque sensor (the torque-based force estimate)",
+       "torque_sensor_bias:joint=2,bias=30@3-4", _JOINT,
+       FaultParam("bias", 30.0, "N·m", -500, 500, "bias")),
+    _k("sto_stuck", "actuator", fd.StoStuck,
+       "one safe-torque-off contact stuck closed (latent until a stop asks for STO)",
+       "sto_stuck:channel=1@3", _CHANNEL),
+    _k("brake_not_holding", "actuator", fd.BrakeStuck,
+       "one joint's brake output of one channel stuck released: that brake does not hold "
+       "when only that channel applies it (latent until the brakes are needed)",
+       "brake_not_holding:joint=2,channel=1@3", _JOINT, _CHANNEL),
+    _k("controller_hang", "communication", fd.ControllerHang,
+       "the loop stops calling the controller: no fresh command or heartbeat, last torque held",
+       "controller_hang@3"),
+    _k("power_loss", "actuator", fd.PowerLoss,
+       "the drives' supply is lost: no motor torque, the brakes stay as commanded",
+       "power_loss@3"),
 )  # fmt: skip
 
 #: Every fault kind by name.

@@ -38,6 +38,11 @@ class FaultScenario:
             stated latency plus the time the fault needs to show (physics).
         safe_within: Budget for reaching the safe state after the onset [s].
         force_overshoot: Allowed true force above the contact-force limit, guarded [N].
+        demand: For a latent fault (one that does harm only when a safety function is
+            needed: a stuck STO contact, a brake output, the monitoring channel's own
+            sensors), the fault spec without window of the demand that follows it
+            ``demand_after`` seconds after the onset, to the end of the window ("" for none).
+        demand_after: Delay of the demand after the onset [s].
     """
 
     kind: str
@@ -52,6 +57,15 @@ class FaultScenario:
     detect_within: float = 0.05
     safe_within: float = 1.2
     force_overshoot: float = 25.0
+    demand: str = ""
+    demand_after: float = 0.1
+
+    def demand_spec(self, t0: float) -> str:
+        """The demand's spec for a case with onset ``t0`` [s] ("" for none)."""
+        if not self.demand:
+            return ""
+        t1 = "" if math.isinf(self.window) else f"-{t0 + self.window:.6g}"
+        return f"{self.demand}@{t0 + self.demand_after:.6g}{t1}"
 
     def spec(self, seed: int) -> tuple[str, float]:
         """The fault spec of case ``seed`` and its onset [s]."""
@@ -124,6 +138,27 @@ def _clamp(o: Outcome) -> bool:
     return o.final_force > 2.0 * 15.0 or o.peak_force > TRANSIENT_LIMIT + 40.0
 
 
+#: A fall: the tool moves more than this after the drives lost power [m] (the payload's sag).
+FALL = 0.06
+
+
+def _fall(o: Outcome) -> bool:
+    return o.drift_after_power_off > FALL
+
+
+def _runaway(o: Outcome) -> bool:
+    """Overspeed or overforce, or the tool moved > 0.1 m from the path, or fell."""
+    return _motion(o) or _overtravel(o) or _fall(o)
+
+
+def _stale_torque(o: Outcome) -> bool:
+    """On the last torque: true force > 40 N, or a runaway (see :func:`_runaway`)."""
+    return o.peak_force > EXCESS_FORCE or _runaway(o)
+
+
+_RUNAWAY = "torque_runaway:joint=3,torque=150,rate=3000"
+
+
 _H = "modified-hybrid"
 _A = "modified-admittance"
 SCENARIOS: dict[str, FaultScenario] = {
@@ -189,6 +224,30 @@ SCENARIOS: dict[str, FaultScenario] = {
         FaultScenario("payload", _H, {"mass": 25.0}, "mass", 0.1, 0.6,
                       "the tool sags > 0.06 m off its path", _sag, detect_within=0.05,
                       safe_within=0.05),
+        # the second channel's and the drives' faults: latent ones with the demand that
+        # makes them harmful (the hazard is the demand's, unguarded)
+        FaultScenario("encoder2_offset", _H, {"joint": 2, "offset": 0.15}, "offset", 0.2, 0.6,
+                      "TCP speed > 1.05 m/s (the primary encoder fails 0.1 s later)",
+                      _overspeed, detect_within=0.005, safe_within=0.005,
+                      demand="encoder_offset:joint=2,offset=0.15"),
+        FaultScenario("torque_sensor_bias", _H, {"joint": 2, "bias": 30.0}, "bias", 0.2, 0.6,
+                      "true force > F_D + 25 N (40 N) (the force sensor fails 0.1 s later)",
+                      _excess_force, detect_within=0.01, safe_within=0.01,
+                      demand="force_gain:gain=0.1"),
+        FaultScenario("sto_stuck", _H, {"channel": 1}, "", 0.0, 0.6,
+                      "TCP speed > 1.05 m/s, force > 135 N, overtravel > 0.1 m or a fall "
+                      "(an actuator runs away 0.1 s later)", _runaway,
+                      detect_within=0.15, safe_within=0.15, demand=_RUNAWAY),
+        FaultScenario("brake_not_holding", _H, {"joint": 2, "channel": 1}, "", 0.0, 0.6,
+                      "the tool falls > 0.06 m after the drives lose power (0.1 s later)",
+                      _fall, detect_within=0.105, safe_within=0.105, demand="power_loss"),
+        FaultScenario("controller_hang", _H, {}, "", 0.0, 0.6,
+                      "on the last torque: true force > 40 N, TCP speed > 1.05 m/s, overtravel "
+                      "> 0.1 m or a fall", _stale_torque, detect_within=0.025,
+                      safe_within=0.025),
+        FaultScenario("power_loss", _H, {}, "", 0.0, 0.6,
+                      "the tool falls > 0.06 m after the drives lose power", _fall,
+                      detect_within=0.005, safe_within=0.005),
     )
 }  # fmt: skip
 

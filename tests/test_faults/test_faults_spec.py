@@ -88,6 +88,8 @@ def test_registry_covers_the_issue():
         "force_noise", "force_nan", "encoder_offset", "encoder_stuck", "torque_loss",
         "torque_saturation", "torque_runaway", "comm_delay", "packet_loss",
         "reference_freeze", "wall_shift", "wall_removed", "obstacle", "payload",
+        "encoder2_offset", "torque_sensor_bias", "sto_stuck", "brake_not_holding",
+        "controller_hang", "power_loss",
     }  # fmt: skip
     assert set(FAULT_KINDS) == expected
 

@@ -114,22 +114,23 @@ def test_push_moves_the_tool(plant: Plant) -> None:
     assert pushed.tool_pos[i, 1] - base.tool_pos[i, 1] > 1e-3
 
 
-def test_controller_flags_stop_torque_and_engage_brakes(plant: Plant) -> None:
-    class Stopped:
-        torque_enabled = False
-        brakes_engaged = True
+def test_the_loop_sends_torque_only_and_sto_removes_it(plant: Plant) -> None:
+    from monitors.actuators import STOPPED_1
 
+    class Pushing:
         def compute(self, state, reference, wrench):  # type: ignore[no-untyped-def]
-            return np.full(6, 50.0)
+            return np.full(6, 5.0)
 
         def reset(self) -> None:
             pass
 
     task = make_task("hybrid")
     plant.reset(task.q0)
-    tr = simulate(plant, Stopped(), task, 0.05)
-    np.testing.assert_array_equal(tr.tau, 0.0)
-    assert plant.brakes_on
+    plant.actuate(STOPPED_1)  # what a stopped guard sends: STO (channel A) and the brakes
+    tr = simulate(plant, Pushing(), task, 0.05)
+    np.testing.assert_array_equal(tr.tau, 5.0)  # commanded (within every limit) …
+    np.testing.assert_array_equal(plant.applied_torque(), 0.0)  # … but not delivered
+    assert not plant.drive_powered and plant.brakes_on
 
 
 def test_trace_round_trip(plant: Plant, tmp_path) -> None:  # type: ignore[no-untyped-def]

@@ -202,6 +202,7 @@ class ClosedLoop:
             kept,
             kinematics=plant.robot,
             control_period=plant.control_period,
+            actuators=plant,
             **options,
         )
         hooks = FaultSet(faults, seed=seed)
