@@ -43,6 +43,9 @@ class FaultScenario:
             sensors), the fault spec without window of the demand that follows it
             ``demand_after`` seconds after the onset, to the end of the window ("" for none).
         demand_after: Delay of the demand after the onset [s].
+        channels: The architecture whose guard mitigates it (1: the single channel does; 2:
+            it needs the monitoring channel, ``GuardConfig.channels=2``, and the single channel
+            is not credited with it).
     """
 
     kind: str
@@ -59,6 +62,7 @@ class FaultScenario:
     force_overshoot: float = 25.0
     demand: str = ""
     demand_after: float = 0.1
+    channels: int = 1
 
     def demand_spec(self, t0: float) -> str:
         """The demand's spec for a case with onset ``t0`` [s] ("" for none)."""
@@ -229,25 +233,26 @@ SCENARIOS: dict[str, FaultScenario] = {
         FaultScenario("encoder2_offset", _H, {"joint": 2, "offset": 0.15}, "offset", 0.2, 0.6,
                       "TCP speed > 1.05 m/s (the primary encoder fails 0.1 s later)",
                       _overspeed, detect_within=0.005, safe_within=0.005,
-                      demand="encoder_offset:joint=2,offset=0.15"),
+                      demand="encoder_offset:joint=2,offset=0.15", channels=2),
         FaultScenario("torque_sensor_bias", _H, {"joint": 2, "bias": 30.0}, "bias", 0.2, 0.6,
                       "true force > F_D + 25 N (40 N) (the force sensor fails 0.1 s later)",
                       _excess_force, detect_within=0.01, safe_within=0.01,
-                      demand="force_gain:gain=0.1"),
+                      demand="force_gain:gain=0.1", channels=2),
         FaultScenario("sto_stuck", _H, {"channel": 1}, "", 0.0, 0.6,
                       "TCP speed > 1.05 m/s, force > 135 N, overtravel > 0.1 m or a fall "
                       "(an actuator runs away 0.1 s later)", _runaway,
-                      detect_within=0.15, safe_within=0.15, demand=_RUNAWAY),
+                      detect_within=0.15, safe_within=0.15, demand=_RUNAWAY, channels=2),
         FaultScenario("brake_not_holding", _H, {"joint": 2, "channel": 1}, "", 0.0, 0.6,
                       "the tool falls > 0.06 m after the drives lose power (0.1 s later)",
-                      _fall, detect_within=0.105, safe_within=0.105, demand="power_loss"),
+                      _fall, detect_within=0.105, safe_within=0.105, demand="power_loss",
+                      channels=2),
         FaultScenario("controller_hang", _H, {}, "", 0.0, 0.6,
                       "on the last torque: true force > 40 N, TCP speed > 1.05 m/s, overtravel "
                       "> 0.1 m or a fall", _stale_torque, detect_within=0.025,
-                      safe_within=0.025),
+                      safe_within=0.025, channels=2),
         FaultScenario("power_loss", _H, {}, "", 0.0, 0.6,
                       "the tool falls > 0.06 m after the drives lose power", _fall,
-                      detect_within=0.005, safe_within=0.005),
+                      detect_within=0.005, safe_within=0.005, channels=2),
     )
 }  # fmt: skip
 

@@ -1,4 +1,6 @@
-"""Closed-loop fault scenarios, one per fault kind (seed 0; the campaign runs ≥ 100 seeds).
+"""Closed-loop fault scenarios, one per fault kind the single channel mitigates (seed 0).
+
+(The kinds that need the monitoring channel: ``test_faults_two_channel.py``.)
 
 With the default guard: detected within the scenario's budget, safe state reached, peak
 contact force ≤ limit + stated overshoot, TCP speed ≤ limit + tolerance, no exception, no
@@ -14,7 +16,7 @@ from sim.faults.scenarios import SCENARIOS, guarded_ok, run_scenario
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize("kind", sorted(SCENARIOS))
+@pytest.mark.parametrize("kind", sorted(k for k, s in SCENARIOS.items() if s.channels == 1))
 def test_guard_mitigates_and_bare_shows_the_hazard(kind):
     sc = SCENARIOS[kind]
     bare = run_scenario(sc, guarded=False, seed=0)
