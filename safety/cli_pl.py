@@ -34,7 +34,13 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("--hazards", type=Path, default=None, metavar="DIR", help="records")
     parser.add_argument(
-        "--campaign", type=Path, default=None, metavar="FILE", help="campaign.json evidence"
+        "--campaign",
+        type=Path,
+        action="append",
+        default=None,
+        metavar="FILE",
+        help="campaign.json evidence; give it twice for a single- and a two-channel campaign "
+        "(each part's measured DC comes from the campaign of its architecture)",
     )
     parser.add_argument("--json", action="store_true", help="print the results as JSON")
     parser.add_argument(
@@ -89,17 +95,18 @@ def run(args: argparse.Namespace) -> int:
     warnings: list[str] = []
     try:
         records = load(hazards)
-        campaign = None
-        if args.campaign is not None:
-            campaign = read_campaign(args.campaign)
-            warnings = check_campaign(
+        campaigns = []
+        for path in args.campaign or ():
+            campaign = read_campaign(path)
+            warnings += check_campaign(
                 campaign,
-                str(args.campaign),
+                str(path),
                 commit=args.commit or records_commit(hazards),
                 robot=args.robot,
                 records_modified=records_modified(hazards),
             )
-        results = verify(records, campaign)
+            campaigns.append(campaign)
+        results = verify(records, campaigns)
     except (SafetyError, LookupError) as exc:
         print(f"forceguard pl: {exc}", file=sys.stderr)
         return 2

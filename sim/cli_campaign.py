@@ -17,6 +17,8 @@ from pathlib import Path
 from typing import Any
 
 DEFAULT_SEEDS = 20
+#: ``--channels`` → the campaign's architecture.
+ARCHITECTURE_OF = {1: "single_channel", 2: "two_channel"}
 MAX_SEEDS = 10_000
 
 
@@ -95,6 +97,11 @@ def handle(args: argparse.Namespace) -> int:
             commit=commit,
             robot=args.robot or stored.get("robot", ROBOTS[0]),
             task=args.task or stored.get("task", TASKS[0]),
+            architecture=(
+                ARCHITECTURE_OF[args.channels]
+                if args.channels is not None
+                else stored.get("architecture", "single_channel")
+            ),
             confidence=stored.get("confidence", CONFIDENCE),
             resume=args.resume,
             executor=executor,
@@ -150,6 +157,14 @@ def register(subparsers: Any) -> None:
         help=f"guarded runs per fault kind, seeds 0…N-1 (default {DEFAULT_SEEDS})",
     )
     p.add_argument("--kinds", metavar="LIST", help="comma-separated subset of the fault kinds")
+    p.add_argument(
+        "--channels",
+        type=int,
+        choices=(1, 2),
+        default=None,
+        help="the guard's architecture: 1 (default) single channel; 2 the guard as the "
+        "monitoring channel (second encoders, torque sensors, both STO and brake channels)",
+    )
     add_executor_options(p)
     p.add_argument("--out", required=True, metavar="DIR", help="the campaign folder")
     p.add_argument(
@@ -165,4 +180,4 @@ def register(subparsers: Any) -> None:
     p.set_defaults(func=handle)
 
 
-__all__ = ["DEFAULT_SEEDS", "handle", "register"]
+__all__ = ["ARCHITECTURE_OF", "DEFAULT_SEEDS", "handle", "register"]

@@ -10,6 +10,12 @@ event comes (an exception escaping the loop is recorded with the run and counts 
 ``campaign.json`` holds the response time judged against (``safe_within``) per kind; each run
 record in ``runs.jsonl`` also names both budgets and where they come from.
 
+The guard runs in one architecture per campaign (``architecture`` in ``meta.json`` and
+``campaign.json``): ``single_channel`` (the default: the guard on the controller's readings)
+or ``two_channel`` (``GuardConfig.channels=2``: the guard as the monitoring channel with the
+channel checks, switching both STO and brake channels; the drives' watchdog armed). A
+campaign's measured DC serves the safety-related parts of its own architecture.
+
 A campaign folder holds ``meta.json`` (commit, robot, task, kinds, seeds, confidence, the
 monitors left out), ``runs.jsonl`` (one record per finished run, written as soon as the run
 finishes, in any order) and, once every run is done, ``campaign.json``
@@ -51,6 +57,8 @@ RESPONSE_TIME_SOURCE = (
     "fault scenario budgets: sim.faults.scenarios.SCENARIOS[kind].detect_within (first guard "
     "event) and .safe_within (safe state reached), seconds after the fault onset"
 )
+ARCHITECTURES = {"single_channel": 1, "two_channel": 2}
+"""The architectures a campaign can measure, with the guard's ``channels``."""
 META = "meta.json"
 RUNS = "runs.jsonl"
 CAMPAIGN = "campaign.json"
@@ -65,22 +73,24 @@ class FaultRun:
         kind: Fault kind (a key of :data:`sim.faults.scenarios.SCENARIOS`).
         seed: The case's seed (onset time and magnitude).
         without: Default monitors left out of the guard (empty for evidence).
+        channels: The guard's architecture (1 or 2).
     """
 
     index: int
     kind: str
     seed: int
     without: tuple[str, ...] = ()
+    channels: int = 1
 
 
 def make_runs(
-    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = ()
+    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = (), channels: int = 1
 ) -> list[FaultRun]:
     """Every (kind, seed) in a fixed order: kind by kind, seeds ascending."""
     seeds, leave_out = tuple(seeds), tuple(sorted(without))
     kinds = tuple(kinds)
     return [
-        FaultRun(i * len(seeds) + j, kind, seed, leave_out)
+        FaultRun(i * len(seeds) + j, kind, seed, leave_out, channels)
         for i, kind in enumerate(kinds)
         for j, seed in enumerate(seeds)
     ]
@@ -91,7 +101,9 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
     from sim.faults.scenarios import SCENARIOS, guarded_ok, run_scenario
 
     scenario = SCENARIOS[run.kind]
-    o = run_scenario(scenario, guarded=True, seed=run.seed, without=run.without)
+    o = run_scenario(
+        scenario, guarded=True, seed=run.seed, without=run.without, channels=run.channels
+    )
     detected = o.detected_after
     if detected is None:
         verdict = "missed"
@@ -126,6 +138,8 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
     }
     if run.without:
         record["without"] = list(run.without)
+    if run.channels != 1:
+        record["channels"] = run.channels
     return record
 
 
@@ -139,6 +153,7 @@ def run_evidence(
     task: str = TASKS[0],
     confidence: float = CONFIDENCE,
     without: Iterable[str] = (),
+    architecture: str = "single_channel",
     resume: bool = False,
     executor: Executor | None = None,
     window: int = 8,
@@ -156,6 +171,7 @@ def run_evidence(
         confidence: Confidence of the Clopper–Pearson lower bounds.
         without: Default monitors left out of the guard (to measure what each contributes;
             never for evidence of the guard as built).
+        architecture: ``single_channel`` or ``two_channel`` (:data:`ARCHITECTURES`).
         resume: Continue the campaign in ``out``: check it ran the same commit, robot, task,
             kinds, seeds and monitors, and run only the runs not yet finished.
         executor: Where to run (``None``: serially here).
@@ -177,6 +193,10 @@ def run_evidence(
         raise EvidenceError(f"unknown robot {robot!r}; valid: {', '.join(ROBOTS)}")
     if task not in TASKS:
         raise EvidenceError(f"unknown task {task!r}; valid: {', '.join(TASKS)}")
+    if architecture not in ARCHITECTURES:
+        raise EvidenceError(
+            f"unknown architecture {architecture!r}; valid: {', '.join(ARCHITECTURES)}"
+        )
     bad = [k for k in kinds if k not in SCENARIOS]
     if bad or not kinds:
         raise EvidenceError(
@@ -190,8 +210,9 @@ def run_evidence(
         "seeds": seeds,
         "confidence": confidence,
         "without": sorted(without),
+        "architecture": architecture,
     }
-    plan = make_runs(kinds, seeds, without)
+    plan = make_runs(kinds, seeds, without, ARCHITECTURES[architecture])
     out.mkdir(parents=True, exist_ok=True)
     meta_path, runs_path, campaign_path = out / META, out / RUNS, out / CAMPAIGN
     if resume:
@@ -239,6 +260,7 @@ def run_evidence(
 
 
 __all__ = [
+    "ARCHITECTURES",
     "CAMPAIGN",
     "CONFIDENCE",
     "META",

@@ -64,6 +64,8 @@ def summarise(
         "confidence": confidence,
         "fault_kinds": kinds,
     }
+    if meta.get("architecture", "single_channel") != "single_channel":
+        data["architecture"] = meta["architecture"]
     Campaign.model_validate(data)  # the file must be what `forceguard pl` reads
     return data
 

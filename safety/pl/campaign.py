@@ -106,6 +106,9 @@ class Campaign(BaseModel):
         seeds: The random seeds used.
         confidence: Confidence of the lower bounds (two-sided interval, lower end).
         fault_kinds: Results per fault kind.
+        architecture: The architecture the guard ran as (``single_channel``, the default
+            and what a file without the field measured, or ``two_channel``); its DC serves the
+            safety-related parts of that architecture only.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -118,6 +121,7 @@ class Campaign(BaseModel):
     seeds: Annotated[tuple[StrictInt, ...], Field(min_length=1)]
     confidence: Annotated[StrictFloat, Field(gt=0.5, lt=1.0)] = 0.95
     fault_kinds: Annotated[Mapping[Identifier, FaultKindResult], Field(min_length=1)]
+    architecture: Literal["single_channel", "two_channel"] = "single_channel"
 
     @model_validator(mode="after")
     def _bounds(self) -> Self:

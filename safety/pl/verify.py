@@ -10,7 +10,7 @@ PLr and target PFHd.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 from safety.pl.annex_k import MTTFD_ROWS, lookup
 from safety.pl.bands import (
@@ -79,7 +79,9 @@ def _dc_of(
     notes: list[str] = []
     if measure.measured is not None:
         if campaign is None:
-            notes.append("measured DC needs a campaign (--campaign); not claimed")
+            notes.append(
+                "measured DC needs a campaign of this architecture (--campaign); not claimed"
+            )
         else:
             value = measured_dc(campaign, measure.measured.fault_kinds, rates)
             measured = value.dc
@@ -301,9 +303,24 @@ def safety_parts(records: RecordSet) -> tuple[SafetyRelatedPart, ...]:
     return tuple(r for r in records if isinstance(r, SafetyRelatedPart) and r.active)
 
 
-def verify(records: RecordSet, campaign: Campaign | None = None) -> tuple[FunctionResult, ...]:
-    """Verify every active safety-related part, ordered by function then part uid."""
-    results = [verify_part(p, records, campaign) for p in safety_parts(records)]
+def verify(
+    records: RecordSet, campaign: Campaign | Sequence[Campaign] | None = None
+) -> tuple[FunctionResult, ...]:
+    """Verify every active safety-related part, ordered by function then part uid.
+
+    ``campaign`` is one campaign or several of different architectures: each part takes its
+    measured DC from the campaign of its own architecture (none: estimated DC only).
+
+    Raises:
+        LookupError: Two campaigns of the same architecture.
+    """
+    given = () if campaign is None else (campaign,) if isinstance(campaign, Campaign) else campaign
+    by_arch: dict[str, Campaign] = {}
+    for c in given:
+        if c.architecture in by_arch:
+            raise LookupError(f"two campaigns of the {c.architecture} architecture given")
+        by_arch[c.architecture] = c
+    results = [verify_part(p, records, by_arch.get(p.architecture)) for p in safety_parts(records)]
     return tuple(sorted(results, key=lambda r: (r.function, r.part)))
 
 

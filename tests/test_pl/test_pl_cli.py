@@ -92,7 +92,7 @@ def test_measured_dc_is_shown_beside_the_estimate(
     corpus: CorpusFactory, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     records = corpus(passing_parts())
-    campaign = _campaign(tmp_path)
+    campaign = _campaign(tmp_path, architecture="two_channel")  # the measured part's
     code, out, _ = run(
         capsys, "--hazards", str(records), "--campaign", str(campaign), "--commit", "abcdef1"
     )
@@ -145,6 +145,7 @@ def test_a_measured_dc_above_99_9_percent_counts_as_99_9(
     corpus: CorpusFactory, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     data = campaign_data(wall_moved=(20_000, 0, 0))  # lower bound 0.025^(1/20000) = 0.99982
+    data["architecture"] = "two_channel"  # the measured part's
     path = tmp_path / "campaign.json"
     path.write_text(json.dumps(data), encoding="utf-8")
     records = str(corpus(passing_parts()))

@@ -205,13 +205,18 @@ MUTATION_SEEDS = 8
 
 
 def _watchdog_measures(records: Any) -> set[str]:
-    """Ids of the diagnostic measures whose measured DC the watchdog implements."""
+    """Ids of the single-channel measures whose measured DC the watchdog implements.
+
+    (A single-channel campaign's DC serves the single-channel parts only.)
+    """
     from safety.records import SafetyRelatedPart
 
     return {
         m.id
         for part in records
-        if isinstance(part, SafetyRelatedPart) and part.active
+        if isinstance(part, SafetyRelatedPart)
+        and part.active
+        and part.architecture == "single_channel"
         for sub in part.subsystems
         for m in sub.diagnostics
         if m.measured is not None and "watchdog" in m.measured.monitors

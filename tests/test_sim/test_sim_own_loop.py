@@ -39,7 +39,7 @@ def _own_loop(plant: Plant, *, actuators: bool) -> tuple[object, float]:
     for k in range(2 * STOP_CYCLE):
         state, wrench = plant.state(), plant.wrench()
         if k == STOP_CYCLE:  # a 200 N reading across the wall: a category 1 stop
-            wrench = Wrench(wrench.vector + [0, 200, 0, 0, 0, 0], stamp=wrench.stamp)
+            wrench = Wrench(wrench.vector + np.array([0, 200, 0, 0, 0, 0]), stamp=wrench.stamp)
         plant.step(g.compute(state, task.reference(plant.time), wrench))
         if k == STOP_CYCLE:
             z_stop = plant.tool_position()[2]
