@@ -74,6 +74,9 @@ monitors:
 - ik_jump
 - watchdog
 - workspace
+- encoder_cross
+- force_cross
+- drive_feedback
 fault_kinds:
 - force_dropout
 - force_freeze

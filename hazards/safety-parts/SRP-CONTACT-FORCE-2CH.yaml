@@ -1,16 +1,22 @@
 schema_version: '1'
 uid: SRP-CONTACT-FORCE-2CH
-revision: 1
+revision: 2
 status: draft
 active: true
-title: 'Contact force limit: two channels (design, not implemented)'
+title: 'Contact force limit: two channels (as simulated)'
 function: {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
 architecture: two_channel
-implemented: false
-description: 'The architecture the two-channel mode provides: a safety controller with its own encoders
-  (and, for force, a diverse force estimate from the drive currents), cross-monitoring the control
-  computer, and a second shut-off path by safe torque off and the holding brakes. The plant and guard
-  do not implement it: these numbers verify the design, they are not a claim about forceguard as built.'
+implemented: true
+description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant
+  and the guard: the guard runs as the monitoring channel on its own readings (a second encoder set
+  and, for force, the joint torque sensors) with its own model; it cross-monitors the control computer''s
+  readings (a discrepancy is itself a stop), reads back drive power, the STO contacts and the brake
+  outputs, and stops through both safe-torque-off inputs and both brake outputs, never through the
+  controller''s command path; the drives remove power and apply the brakes when its heartbeat stops
+  for 20 cycles. On an arm, channel B is a safety controller with these inputs and outputs; the component
+  data are assumptions (unverified). In simulation the monitoring channel runs in the controller''s
+  process: the common-cause measures below are design requirements of the hardware, not shown by the
+  simulator.'
 subsystems:
 - name: Sensors
   role: input
@@ -21,15 +27,16 @@ subsystems:
     - component: {uid: CMP-FT-SENSOR, fingerprint: y-KnrEG2Xiuoq0vMS0ptc00dj2dxA3uIIF_-oeLMAk0}
       count: 1
       diagnostic: input_cross_monitoring
-  - name: 'B: safety controller''s own sensors'
+  - name: 'B: the monitoring channel''s joint torque sensors'
     blocks:
-    - component: {uid: CMP-CURRENT-SENSE, fingerprint: VEKPd1GIOANcnmen4k7FEdhhhbRq21bs8DoLK5QkAm4}
+    - component: {uid: CMP-JOINT-TORQUE-SENSOR, fingerprint: v6MGgkRnrUFSBSFcYzPna0LmlB1wRFBXS347YIJqi48}
       count: 6
       diagnostic: input_cross_monitoring
   diagnostics:
   - id: input_cross_monitoring
-    description: The safety controller compares channel A's readings (sent by the control computer)
-      with its own, every cycle; a disagreement beyond tolerance is a stop.
+    description: The monitoring channel compares the flange sensor's J^T F with the external joint
+      torque from the joint torque sensors and its own model every cycle; a disagreement beyond tolerance
+      for 3 cycles is a stop (force_cross).
     estimated:
       value: 0.9
       annex_e_measure: cross monitoring of input signals without dynamic test (0-99 % depending on
@@ -43,8 +50,10 @@ subsystems:
       - force_spike
       - force_noise
       - force_nan
+      - torque_sensor_bias
       monitors:
       - contact_force
+      - force_cross
   ccf:
   - measure: separation
     justification: 'Design requirement of the two-channel mode: the safety controller''s encoder,
@@ -76,8 +85,9 @@ subsystems:
       diagnostic: logic_cross_monitoring
   diagnostics:
   - id: logic_cross_monitoring
-    description: The safety controller watches the control computer's cycle (robot-side watchdog)
-      and both compare their verdicts.
+    description: The drives' watchdog removes power and applies the brakes when the monitoring channel's
+      heartbeat stops for 20 cycles (a hung controller loop), and the guard's watchdog sees missed
+      cycles.
     estimated:
       value: 0.9
       annex_e_measure: temporal and logical monitoring by a watchdog where the test equipment checks
@@ -86,6 +96,7 @@ subsystems:
       fault_kinds:
       - comm_delay
       - packet_loss
+      - controller_hang
       monitors:
       - watchdog
   ccf:
@@ -122,8 +133,9 @@ subsystems:
       diagnostic: shutoff_monitoring
   diagnostics:
   - id: shutoff_monitoring
-    description: The safety controller reads back the STO state and the joint motion after a stop;
-      the brakes are tested at start-up.
+    description: The monitoring channel reads back drive power, both STO contacts and both brake outputs
+      every cycle (drive_feedback) and watches the joint motion; a stuck contact or output, or power
+      lost while running, is a stop that the other channel carries out.
     estimated:
       value: 0.9
       annex_e_measure: redundant shut-off path with monitoring of one of the actuators by the logic
@@ -133,9 +145,13 @@ subsystems:
       - torque_loss
       - torque_saturation
       - torque_runaway
+      - sto_stuck
+      - brake_not_holding
+      - power_loss
       monitors:
       - torque_limit
       - joint_speed
+      - drive_feedback
   ccf:
   - measure: separation
     justification: 'Design requirement of the two-channel mode: the safety controller''s encoder,

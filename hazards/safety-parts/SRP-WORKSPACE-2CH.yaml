@@ -1,16 +1,22 @@
 schema_version: '1'
 uid: SRP-WORKSPACE-2CH
-revision: 1
+revision: 2
 status: draft
 active: true
-title: 'Workspace keep-in box: two channels (design, not implemented)'
+title: 'Workspace keep-in box: two channels (as simulated)'
 function: {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
 architecture: two_channel
-implemented: false
-description: 'The architecture the two-channel mode provides: a safety controller with its own encoders
-  (and, for force, a diverse force estimate from the drive currents), cross-monitoring the control
-  computer, and a second shut-off path by safe torque off and the holding brakes. The plant and guard
-  do not implement it: these numbers verify the design, they are not a claim about forceguard as built.'
+implemented: true
+description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant
+  and the guard: the guard runs as the monitoring channel on its own readings (a second encoder set
+  and, for force, the joint torque sensors) with its own model; it cross-monitors the control computer''s
+  readings (a discrepancy is itself a stop), reads back drive power, the STO contacts and the brake
+  outputs, and stops through both safe-torque-off inputs and both brake outputs, never through the
+  controller''s command path; the drives remove power and apply the brakes when its heartbeat stops
+  for 20 cycles. On an arm, channel B is a safety controller with these inputs and outputs; the component
+  data are assumptions (unverified). In simulation the monitoring channel runs in the controller''s
+  process: the common-cause measures below are design requirements of the hardware, not shown by the
+  simulator.'
 subsystems:
 - name: Sensors
   role: input
@@ -21,15 +27,15 @@ subsystems:
     - component: {uid: CMP-JOINT-ENCODER, fingerprint: JrccskHdTwRyqyuS2yBMLZO3kcaaFQ_DxQZjz6aBkbw}
       count: 6
       diagnostic: input_cross_monitoring
-  - name: 'B: safety controller''s own sensors'
+  - name: 'B: the monitoring channel''s own encoders'
     blocks:
     - component: {uid: CMP-SAFETY-ENCODER, fingerprint: R82E61QuX_9FqPlasjTFK0tFRWaKb2s9CiTZ-PVehr8}
       count: 6
       diagnostic: input_cross_monitoring
   diagnostics:
   - id: input_cross_monitoring
-    description: The safety controller compares channel A's readings (sent by the control computer)
-      with its own, every cycle; a disagreement beyond tolerance is a stop.
+    description: The monitoring channel compares the controller's joint positions with its own encoders
+      every cycle; a disagreement beyond tolerance is a stop (encoder_cross).
     estimated:
       value: 0.9
       annex_e_measure: cross monitoring of input signals without dynamic test (0-99 % depending on
@@ -38,8 +44,10 @@ subsystems:
       fault_kinds:
       - encoder_offset
       - encoder_stuck
+      - encoder2_offset
       monitors:
       - workspace
+      - encoder_cross
   ccf:
   - measure: separation
     justification: 'Design requirement of the two-channel mode: the safety controller''s encoder,
@@ -71,8 +79,9 @@ subsystems:
       diagnostic: logic_cross_monitoring
   diagnostics:
   - id: logic_cross_monitoring
-    description: The safety controller watches the control computer's cycle (robot-side watchdog)
-      and both compare their verdicts.
+    description: The drives' watchdog removes power and applies the brakes when the monitoring channel's
+      heartbeat stops for 20 cycles (a hung controller loop), and the guard's watchdog sees missed
+      cycles.
     estimated:
       value: 0.9
       annex_e_measure: temporal and logical monitoring by a watchdog where the test equipment checks
@@ -81,6 +90,7 @@ subsystems:
       fault_kinds:
       - comm_delay
       - packet_loss
+      - controller_hang
       monitors:
       - watchdog
   ccf:
@@ -117,8 +127,9 @@ subsystems:
       diagnostic: shutoff_monitoring
   diagnostics:
   - id: shutoff_monitoring
-    description: The safety controller reads back the STO state and the joint motion after a stop;
-      the brakes are tested at start-up.
+    description: The monitoring channel reads back drive power, both STO contacts and both brake outputs
+      every cycle (drive_feedback) and watches the joint motion; a stuck contact or output, or power
+      lost while running, is a stop that the other channel carries out.
     estimated:
       value: 0.9
       annex_e_measure: redundant shut-off path with monitoring of one of the actuators by the logic
@@ -128,9 +139,13 @@ subsystems:
       - torque_loss
       - torque_saturation
       - torque_runaway
+      - sto_stuck
+      - brake_not_holding
+      - power_loss
       monitors:
       - torque_limit
       - joint_speed
+      - drive_feedback
   ccf:
   - measure: separation
     justification: 'Design requirement of the two-channel mode: the safety controller''s encoder,

@@ -73,17 +73,25 @@ def test_the_passing_corpus_loads(corpus: CorpusFactory) -> None:
     assert isinstance(records.get("SRP-CONTACT-FORCE-2CH"), SafetyRelatedPart)
 
 
+#: The safety functions of the two-channel mode alone (they compare the two channels).
+CHANNEL_CHECKS = {"SF-ENCODER-CROSS", "SF-FORCE-CROSS", "SF-DRIVE-FEEDBACK"}
+
+
 def test_forceguard_records_give_both_architectures_of_every_function() -> None:
     records = load(default_hazards_dir())
     parts = [r for r in records if isinstance(r, SafetyRelatedPart)]
     for function in records.safety_functions:
         mine = {p.architecture: p for p in parts if p.function.uid == function.uid}
-        assert set(mine) == {"single_channel", "two_channel"}, function.uid
-        single, double = mine["single_channel"], mine["two_channel"]
-        assert single.implemented and not double.implemented
-        assert {s.category.value for s in single.subsystems} == {"B"}
+        both = {"two_channel"} if function.uid in CHANNEL_CHECKS else {"single_channel"}
+        assert set(mine) == both | {"two_channel"}, function.uid
+        double = mine["two_channel"]
+        if "single_channel" in mine:
+            single = mine["single_channel"]
+            assert single.implemented
+            assert {s.category.value for s in single.subsystems} == {"B"}
+        assert double.implemented  # the two-channel mode: plant and guard, in simulation
         assert {s.category.value for s in double.subsystems} == {"3"}
-        assert "do not implement" in double.description
+        assert "implemented in simulation" in double.description
 
 
 def test_forceguard_component_data_says_where_it_comes_from() -> None:

@@ -29,13 +29,17 @@ C5 = {
     "torque_limit": "SF-TORQUE-LIMIT", "sensor_sanity": "SF-SENSOR-SANITY",
     "singularity": "SF-SINGULARITY", "ik_jump": "SF-IK-JUMP", "watchdog": "SF-WATCHDOG",
     "workspace": "SF-WORKSPACE",
+    # the two-channel mode's channel checks
+    "encoder_cross": "SF-ENCODER-CROSS", "force_cross": "SF-FORCE-CROSS",
+    "drive_feedback": "SF-DRIVE-FEEDBACK",
 }  # fmt: skip
 # Fault kinds the fault-injection layer offers (issue 4 / the brief).
 SIMULATED = {
     "force_dropout", "force_freeze", "force_bias", "force_gain", "force_spike", "force_noise",
     "force_nan", "encoder_offset", "encoder_stuck", "torque_loss", "torque_saturation",
     "torque_runaway", "comm_delay", "packet_loss", "reference_freeze", "wall_shift",
-    "wall_removed", "obstacle", "payload",
+    "wall_removed", "obstacle", "payload", "encoder2_offset", "torque_sensor_bias", "sto_stuck",
+    "brake_not_holding", "controller_hang", "power_loss",
 }  # fmt: skip
 
 
@@ -224,7 +228,8 @@ def test_monitor_ids_agree_with_the_monitors_package(records: RecordSet) -> None
     base = importlib.import_module("monitors.base")
     found: dict[str, str] = {}
     for name in ("error_bounds", "finite", "force", "limits", "sensor", "singularity", "speed",
-                 "watchdog", "workspace"):  # fmt: skip
+                 "watchdog", "workspace", "cross_encoder", "cross_force",
+                 "drive_feedback"):  # fmt: skip
         module = importlib.import_module(f"monitors.{name}")
         for obj in vars(module).values():
             if (

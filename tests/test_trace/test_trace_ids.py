@@ -1,5 +1,7 @@
 """Runtime and analysis agree on ids, every way round (checked here, never imported by safety).
 
+(the default set, and the two-channel mode's channel checks)
+
 * every active safety-function record names a monitor of the default set, and that monitor
   declares the record's uid as the safety function it implements;
 * every monitor of the default set declares a safety function that has an active record, and
@@ -17,6 +19,7 @@ import pytest
 
 from controllers import Puma560
 from monitors import default_monitors
+from monitors.two_channel import channel_monitors
 from safety import store
 from safety.trace import load_view
 
@@ -28,7 +31,12 @@ def records() -> store.RecordSet:
 
 @pytest.fixture(scope="module")
 def declared() -> dict[str, str]:
-    return {m.monitor_id: m.safety_function_id for m in default_monitors(Puma560())}
+    """The guard's monitors: the default set and the two-channel mode's channel checks."""
+    robot = Puma560()
+    return {
+        m.monitor_id: m.safety_function_id
+        for m in (*default_monitors(robot), *channel_monitors(robot))
+    }
 
 
 def test_every_safety_function_names_a_monitor_that_names_it_back(

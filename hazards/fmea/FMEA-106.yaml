@@ -1,0 +1,33 @@
+schema_version: '1'
+uid: FMEA-106
+revision: 1
+status: proposed
+active: true
+title: Drive supply lost
+item: Drive power supply
+function: Power the joint drives
+failure_mode: Supply lost while running
+causes:
+- Mains failure
+- DC-bus fuse
+- Supply contactor opens
+local_effect: No motor torque
+next_higher_effect: Arm unsupported unless the brakes are applied
+end_effect: Arm falls
+hazards:
+- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+detection_method: 'Drive power read-back (two-channel mode): stop 0 applies both brake channels'
+prevention_controls: []
+detection_controls:
+- {uid: SF-DRIVE-FEEDBACK, fingerprint: Dq5Bmoa_TyVp469IvBjRPln5nlMmIq2mMuaQ8BfOtHM}
+faults:
+- power_loss
+ratings:
+  severity: 9
+  occurrence: 5
+  detection: 3
+actions:
+- Run the arm in the two-channel mode, whose power read-back applies both brake channels
+action_owner: safety lead
+action_due: '2027-03-31'
+action_status: open

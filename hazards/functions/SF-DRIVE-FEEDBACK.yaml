@@ -1,0 +1,27 @@
+schema_version: '1'
+uid: SF-DRIVE-FEEDBACK
+revision: 1
+status: proposed
+active: true
+title: Safety outputs read back
+monitor_id: drive_feedback
+description: 'Reads back drive power, the STO contacts and the brake outputs against what the monitoring
+  channel sent the cycle before: power lost while running, or an output that did not switch, is a
+  category 0 stop.'
+parameters:
+- name: read_back_delay
+  value: 1
+  unit: '1'
+  source: SR-102 (outputs of one cycle read at the next)
+reaction: stop0
+max_response_time_s: 0.002
+plr: d
+target_pfhd: 5.0e-07
+hazards:
+- {uid: HZ-009, fingerprint: GEZ2lC6N22MXz20lo2YkUyMsDtFPlnNLTimOMEy95D8}
+- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+requirements:
+- {uid: SR-102, fingerprint: firpgGmY9sDUBPl9lKbbob5YaYWHiC_-RZrdk9QvqmU}
+implementation_note: Implemented by the monitor 'drive_feedback' of the monitors package, run by the
+  guard in its two-channel mode (channels=2) only; the values above are the design parameters, the
+  monitor's frozen config holds the defaults.
