@@ -51,6 +51,7 @@ ENCODER2_SPEED_SIGMA = 1e-4
 TORQUE_SENSOR_SIGMA = 0.05
 #: Control cycles without a heartbeat the drives' watchdog tolerates (Franka: 20 at 1 kHz).
 WATCHDOG_CYCLES = WatchdogConfig().max_missed
+_SIGMAS = np.repeat([ENCODER2_SIGMA, ENCODER2_SPEED_SIGMA, TORQUE_SENSOR_SIGMA], 6)
 
 
 class PlantSafety:
@@ -153,18 +154,24 @@ class PlantSafety:
         if not np.array_equal(braked, self._braked) or not braked.any():
             self.model.dof_damping[:6] = np.where(braked, self.config.brake_damping, 0.0)
         self._braked = braked
+        self._braked_any = bool(braked.any())
 
     # -- the monitoring channel's readings ---------------------------------------------------
     def safety_readings(self) -> SafetyReadings:
         """The second encoders, the joint torque sensors and the drives' feedback now."""
-        rng = self._rng
-        q = self._qpos6 + self._encoder2_offset + rng.normal(0.0, ENCODER2_SIGMA, 6)
-        dq = self._qvel6 + rng.normal(0.0, ENCODER2_SPEED_SIGMA, 6)
-        applied = np.clip(self._ctrl, -self._tau_max, self._tau_max) if self._powered else 0.0
-        brake = np.where(self._braked, self.config.brake_damping, 0.0) * self._qvel6
-        tau = applied - brake + self._torque_bias + rng.normal(0.0, TORQUE_SENSOR_SIGMA, 6)
-        for a in (q, dq, tau):
-            a.setflags(write=False)
+        noise = self._rng.standard_normal(18)
+        noise *= _SIGMAS
+        q = self._qpos6 + self._encoder2_offset
+        q += noise[:6]
+        dq = self._qvel6 + noise[6:12]
+        tau = self._torque_bias + noise[12:]
+        if self._powered:
+            tau += np.clip(self._ctrl, -self._tau_max, self._tau_max)
+        if self._braked_any:  # the brakes' (implicit damping) torque, as the joint transmits it
+            tau -= np.where(self._braked, self.config.brake_damping, 0.0) * self._qvel6
+        q.setflags(write=False)
+        dq.setflags(write=False)
+        tau.setflags(write=False)
         return SafetyReadings(
             float(self.data.time), q, dq, tau, self._powered, self._sto_open, self._brakes_out
         )
