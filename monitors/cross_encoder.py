@@ -61,7 +61,10 @@ class EncoderCrossMonitor(MonitorBase):
         gap, joint = 0.0, 0
         for i in range(6):
             d = abs((a[i] - b[i] + math.pi) % _TWO_PI - math.pi)
-            if not d <= gap:  # (NaN is the largest gap)
+            if d != d:  # a non-finite reading: the largest gap there is
+                gap, joint = d, i
+                break
+            if d > gap:
                 gap, joint = d, i
         self._gap, self._joint = gap, joint
 
