@@ -8,6 +8,7 @@ plant's STO and brakes (one channel, both, and the heartbeat).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -28,7 +29,7 @@ LIMIT = EncoderCrossConfig().max_discrepancy  # [rad]
 STATIC_ATOL = 1e-6
 
 
-def _readings(q: np.ndarray, tau: np.ndarray | None = None, **kw: object) -> SafetyReadings:
+def _readings(q: np.ndarray, tau: np.ndarray | None = None, **kw: Any) -> SafetyReadings:
     fields: dict[str, object] = {
         "t": 0.0, "q": q, "dq": np.zeros(6), "tau": np.zeros(6) if tau is None else tau,
         "powered": True, "sto_open": (False, False), "brakes_applied": (False, False),
@@ -83,7 +84,7 @@ def test_encoder_cross_treats_nan_as_a_discrepancy(base_obs: Observation) -> Non
     ],
 )  # fmt: skip
 def test_drive_feedback_stops_on_an_output_that_did_not_switch(
-    sent: SafeOutputs, fields: dict[str, object], words: str, base_obs: Observation
+    sent: SafeOutputs, fields: dict[str, Any], words: str, base_obs: Observation
 ) -> None:
     m = DriveFeedbackMonitor()
     m.feed(_state(np.zeros(6)), _readings(np.zeros(6), **fields), sent)
@@ -117,7 +118,9 @@ class _Drives:
     """A fake plant: records the outputs and heartbeats, reads back what it was sent."""
 
     def __init__(self, q: np.ndarray) -> None:
-        self.q, self.sent, self.beats = q, [], 0
+        self.q = q
+        self.sent: list[SafeOutputs] = []
+        self.beats = 0
 
     def actuate(self, outputs: SafeOutputs) -> None:
         self.sent.append(outputs)
