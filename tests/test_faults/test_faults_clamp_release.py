@@ -38,6 +38,10 @@ class _WallIntoTool:
         t0 = 3.0 + 0.1 * seed
         return f"wall_shift:dx=-0.05,speed=0.2@{t0:g}-{t0 + self.window:g}", t0
 
+    def demand_spec(self, t0: float) -> str:
+        """No demand: the fault itself is the hazard."""
+        return ""
+
 
 @pytest.mark.parametrize("scheme", ["modified-hybrid", "modified-admittance"])
 def test_stop_in_contact_releases_the_wall_instead_of_clamping(scheme):
