@@ -224,10 +224,14 @@ def _watchdog_measures(records: Any) -> set[str]:
 
 
 @pytest.mark.slow
-def test_removing_the_watchdog_lowers_the_dc_it_measures_and_the_pl(
+def test_removing_the_watchdog_lowers_the_dc_it_measures_not_the_category_b_pl(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """Mutation: without the watchdog, packet loss is caught late by other monitors."""
+    """Mutation: without the watchdog, packet loss is caught late by other monitors.
+
+    A single-channel campaign's DC serves the single-channel parts, all of category B, whose
+    PFHd is 1/MTTFd whatever the DC: their PL does not change.
+    """
     kinds = ("comm_delay", "packet_loss")  # the watchdog's measures' fault kinds
     records = load(default_hazards_dir())
     results = []
@@ -258,7 +262,7 @@ def test_removing_the_watchdog_lowers_the_dc_it_measures_and_the_pl(
             changed_pl += 1
             assert mutant.pl is None or (full.pl is not None and mutant.pl.rank < full.pl.rank)
     assert lowered == _watchdog_measures(records)
-    assert changed_pl > 0, "no PL changed without the watchdog"
+    assert changed_pl == 0, "a category B PL changed with the DC"
     # `forceguard pl --campaign` claims the measured DC for those measures
     argv = ["pl", "--campaign", str(tmp_path / "guard" / "campaign.json"), "--commit", COMMIT]
     assert main([*argv, "--json"]) in (0, 1)  # 1: a function misses its PLr
