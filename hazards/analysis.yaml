@@ -76,6 +76,9 @@ monitors:
 - workspace
 - stop_input
 - reduced_speed
+- encoder_cross
+- force_cross
+- drive_feedback
 fault_kinds:
 - force_dropout
 - force_freeze
@@ -98,6 +101,12 @@ fault_kinds:
 - payload
 - stop_demand
 - presence
+- encoder2_offset
+- torque_sensor_bias
+- sto_stuck
+- brake_not_holding
+- controller_hang
+- power_loss
 sources:
 - IEC 61882:2016 (HAZOP guidewords, Tables 1-2)
 - IEC 60812:2018 (FMEA worksheet)

@@ -247,6 +247,7 @@ def run_scheme(
             guard_monitors(plant.robot, inputs=plant.inputs),
             kinematics=plant.robot,
             control_period=plant.control_period,
+            actuators=plant,
         )
         controller = guarded
     states: Any = None

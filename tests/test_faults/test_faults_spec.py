@@ -90,6 +90,8 @@ def test_registry_covers_the_issue():
         "torque_saturation", "torque_runaway", "comm_delay", "packet_loss",
         "reference_freeze", "wall_shift", "wall_removed", "obstacle", "payload",
         "stop_demand", "presence",
+        "encoder2_offset", "torque_sensor_bias", "sto_stuck", "brake_not_holding",
+        "controller_hang", "power_loss",
     }  # fmt: skip
     assert set(FAULT_KINDS) == expected
 

@@ -32,10 +32,11 @@ def test_forceguard_records_miss_their_plr(capsys: pytest.CaptureFixture[str]) -
         block = out.split(f"\n  {uid}  ", 1)[1]
         assert "vs PLr" in block.split("\n  SRP-", 1)[0]
     assert "single channel (implemented)" in out
-    assert "two channel (design, not implemented)" in out
-    for function in load(default_hazards_dir()).safety_functions:
+    assert "two channel (implemented)" in out
+    functions = load(default_hazards_dir()).safety_functions
+    for function in functions:
         assert f"FAIL {function.uid}: PLr {function.plr.value}; as implemented" in out
-    n = len(load(default_hazards_dir()).safety_functions)
+    n = len(functions)
     assert f"{n} of {n} safety function(s) miss their PLr as implemented" in out
 
 
@@ -93,7 +94,7 @@ def test_measured_dc_is_shown_beside_the_estimate(
     corpus: CorpusFactory, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     records = corpus(passing_parts())
-    campaign = _campaign(tmp_path)
+    campaign = _campaign(tmp_path, architecture="two_channel")  # the measured part's
     code, out, _ = run(
         capsys, "--hazards", str(records), "--campaign", str(campaign), "--commit", "abcdef1"
     )
@@ -146,6 +147,7 @@ def test_a_measured_dc_above_99_9_percent_counts_as_99_9(
     corpus: CorpusFactory, capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
     data = campaign_data(wall_moved=(20_000, 0, 0))  # lower bound 0.025^(1/20000) = 0.99982
+    data["architecture"] = "two_channel"  # the measured part's
     path = tmp_path / "campaign.json"
     path.write_text(json.dumps(data), encoding="utf-8")
     records = str(corpus(passing_parts()))
