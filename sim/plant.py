@@ -168,8 +168,9 @@ class Plant(PlantActuators, PlantSafety):
         return self.config.control_period
 
     def reset(self, q0: ArrayLike, dq0: ArrayLike | None = None) -> None:
-        """Restore the nominal model (wall, no obstacle, no payload, healthy drives, brakes off,
-        cell inputs off); set the state.
+        """Restore the nominal model and set the state.
+
+        Nominal: the wall, no obstacle, no payload, healthy drives, brakes off, cell inputs off.
 
         Args:
             q0: Joint positions, shape (6,) [rad].
