@@ -14,7 +14,7 @@ local_effect: That channel cannot apply the joint's brake
 next_higher_effect: With one channel only, the joint is not braked after power is removed
 end_effect: Arm falls after a stop or a power loss
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 detection_method: Brake read-back (two-channel mode); the other brake channel applies the brake
 prevention_controls: []
 detection_controls:

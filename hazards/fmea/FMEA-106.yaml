@@ -15,7 +15,7 @@ local_effect: No motor torque
 next_higher_effect: Arm unsupported unless the brakes are applied
 end_effect: Arm falls
 hazards:
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 detection_method: 'Drive power read-back (two-channel mode): stop 0 applies both brake channels'
 prevention_controls: []
 detection_controls:

@@ -19,7 +19,7 @@ plr: d
 target_pfhd: 5.0e-07
 hazards:
 - {uid: HZ-009, fingerprint: GEZ2lC6N22MXz20lo2YkUyMsDtFPlnNLTimOMEy95D8}
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 requirements:
 - {uid: SR-102, fingerprint: firpgGmY9sDUBPl9lKbbob5YaYWHiC_-RZrdk9QvqmU}
 implementation_note: Implemented by the monitor 'drive_feedback' of the monitors package, run by the

@@ -14,7 +14,7 @@ rationale: 'ISO 13849-1 category 3 output: one stuck STO contact or brake output
   Franka''s robot stops after 20 lost packets; IEC 60204-1 stop category 0 by removal of power.'
 hazards:
 - {uid: HZ-009, fingerprint: GEZ2lC6N22MXz20lo2YkUyMsDtFPlnNLTimOMEy95D8}
-- {uid: HZ-010, fingerprint: Id95AJPvlN5U4TuCq3li0pIhvJXPTZ0ASYZE4vp32as}
+- {uid: HZ-010, fingerprint: 3BtXKRy6wUYoc5nNijuXa-7cAQxDu5GYNwFzpzq4K9w}
 - {uid: HZ-013, fingerprint: WF50pKitv0txjwveAC8xfiAHa5VEZ9GRt8FQwvBbSO4}
 verification: test
 acceptance: In the two-channel mode, a stuck STO contact or brake output, a power loss and a controller
