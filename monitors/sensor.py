@@ -35,7 +35,13 @@ class SensorSanityConfig:
         frozen_min_force: See above [N] (default 1 N).
         spike_jump: A spike is a one-sample jump ‖F_k − F_(k−1)‖ larger than this that comes
             back (‖F_(k+1) − F_(k−1)‖ < spike_jump / 2) at the next sample [N] (default
-            60 N). A real impact does not come back within 1 ms.
+            60 N). A jump out of free space (‖F_(k−1)‖ < ``frozen_min_force``) into a
+            contact that stays (‖F_(k+1)‖ ≥ ``frozen_min_force``) is a contact onset, not a
+            spike: striking a surface at 0.2 m/s, the plate's and the tool's masses are
+            stopped within about one sample, and the sampled force peaks for that sample
+            (25-110 N on every built-in arm, the Puma included, depending on where in the
+            sampling period the impact falls). A spike in contact, or one in free space that
+            comes back to 0, is still one.
         max_noise: Limit on the noise standard deviation per force component [N], estimated
             from second differences (blind to ramps): σ² ≈ EWMA(‖F_k − 2F_(k−1) +
             F_(k−2)‖²) / 18 for white noise on 3 axes, each sample's contribution capped at
@@ -233,7 +239,10 @@ class SensorSanityMonitor(MonitorBase):
             self._measured, self._pass_limit = jump, spike
             return None
         q0, q1, q2 = pp
-        if jumped:
+        # a jump out of free space (exactly 0 there) into a contact that stays is the contact
+        # onset: striking a surface, the sampled force peaks for about one sample
+        onset = q0 * q0 + q1 * q1 + q2 * q2 < frozen_min * frozen_min and fn >= frozen_min
+        if jumped and not onset:
             e0, e1, e2 = f0 - q0, f1 - q1, f2 - q2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) < spike_back:
                 return self._stop(

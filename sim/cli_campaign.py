@@ -141,7 +141,7 @@ def register(subparsers: Any) -> None:
             "the in-time fraction per kind) for `forceguard pl --campaign`."
         ),
     )
-    p.add_argument("--robot", default=None, help="the arm (default puma560)")
+    p.add_argument("--robot", default=None, metavar="NAME", help="built-in arm (default puma560)")
     p.add_argument("--task", default=None, help="the task (default circle)")
     p.add_argument(
         "--seeds",

@@ -42,8 +42,16 @@ from sim.evidence_files import (
 )
 from sim.evidence_summary import summarise
 
-ROBOTS = ("puma560",)
-"""The arms a campaign can run (the fault scenarios' plant)."""
+
+def _robots() -> tuple[str, ...]:
+    from controllers.robot import robot_names
+    from sim.workspace import DEFAULT_ROBOT
+
+    return (DEFAULT_ROBOT, *(n for n in robot_names() if n != DEFAULT_ROBOT))
+
+
+ROBOTS = _robots()
+"""The arms a campaign can run (every built-in arm, the paper's Puma 560 first: the default)."""
 TASKS = ("circle",)
 """The tasks a campaign can run (each scenario's scheme on the paper's circle task)."""
 CONFIDENCE = 0.95
@@ -65,22 +73,28 @@ class FaultRun:
         kind: Fault kind (a key of :data:`sim.faults.scenarios.SCENARIOS`).
         seed: The case's seed (onset time and magnitude).
         without: Default monitors left out of the guard (empty for evidence).
+        robot: The built-in arm (its plant, task site and monitors; see
+            :func:`sim.faults.outcome.run_scenario`).
     """
 
     index: int
     kind: str
     seed: int
     without: tuple[str, ...] = ()
+    robot: str = ROBOTS[0]
 
 
 def make_runs(
-    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = ()
+    kinds: Iterable[str],
+    seeds: Iterable[int],
+    without: Iterable[str] = (),
+    robot: str = ROBOTS[0],
 ) -> list[FaultRun]:
     """Every (kind, seed) in a fixed order: kind by kind, seeds ascending."""
     seeds, leave_out = tuple(seeds), tuple(sorted(without))
     kinds = tuple(kinds)
     return [
-        FaultRun(i * len(seeds) + j, kind, seed, leave_out)
+        FaultRun(i * len(seeds) + j, kind, seed, leave_out, robot)
         for i, kind in enumerate(kinds)
         for j, seed in enumerate(seeds)
     ]
@@ -91,7 +105,7 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
     from sim.faults.scenarios import SCENARIOS, guarded_ok, run_scenario
 
     scenario = SCENARIOS[run.kind]
-    o = run_scenario(scenario, guarded=True, seed=run.seed, without=run.without)
+    o = run_scenario(scenario, guarded=True, seed=run.seed, without=run.without, robot=run.robot)
     detected = o.detected_after
     if detected is None:
         verdict = "missed"
@@ -126,6 +140,8 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
     }
     if run.without:
         record["without"] = list(run.without)
+    if run.robot != ROBOTS[0]:
+        record["robot"] = run.robot
     return record
 
 
@@ -191,7 +207,7 @@ def run_evidence(
         "confidence": confidence,
         "without": sorted(without),
     }
-    plan = make_runs(kinds, seeds, without)
+    plan = make_runs(kinds, seeds, without, robot)
     out.mkdir(parents=True, exist_ok=True)
     meta_path, runs_path, campaign_path = out / META, out / RUNS, out / CAMPAIGN
     if resume:

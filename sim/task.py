@@ -20,6 +20,12 @@ wrench (the wall's force on the tool) is then ≈ (−F, 0, 0).
 
 Start (as in the paper): the robot starts off the wall, ``standoff`` metres back along −X
 from the start point, with its orientation turned ``tilt_deg`` about the axis ``tilt_axis``.
+With ``approach`` = 0 (the paper's, and the Puma 560's site) the reference is at the start
+point from t = 0: a step the inner PD closes at its own pace. With ``approach`` > 0 the
+reference moves from the start pose to the start point over ``approach`` seconds along the
+same smootherstep (position along X, orientation about the tilt axis), then holds it: an arm
+whose rated joint speeds the step would exceed (the UR e-Series wrists, 180°/s) meets the wall
+gently (see :data:`sim.workspace.APPROACH`).
 """
 
 from __future__ import annotations
@@ -109,6 +115,8 @@ class CircleTask:
         depth: How far beyond the contact point the reference lies along +X [m] (impedance:
             the target path is pressed slightly into the wall, so that contact happens and its
             force can be seen to fall toward the small K·depth).
+        approach: Time the reference takes from the start pose to the start point [s]
+            (0: a step at t = 0, the paper's start); at most ``settle``.
         q0: Initial joint positions [rad] (computed from the above by IK).
     """
 
@@ -126,8 +134,10 @@ class CircleTask:
     tilt_deg: float = TILT_DEG
     tilt_axis: tuple[float, float, float] = TILT_AXIS
     depth: float = 0.0
+    approach: float = 0.0
     _wrench: FloatArray = field(init=False, repr=False, compare=False)
     _consts: tuple[float, ...] = field(init=False, repr=False, compare=False)
+    _tilt: FloatArray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         for name in ("diameter", "settle", "ramp", "period"):
@@ -136,6 +146,12 @@ class CircleTask:
                 raise ConfigError(name, v, "must be a finite number > 0")
         if not (math.isfinite(self.force) and self.force >= 0):
             raise ConfigError("force", self.force, "must be a finite number ≥ 0 [N]")
+        if not (math.isfinite(self.approach) and 0.0 <= self.approach <= self.settle):
+            raise ConfigError(
+                "approach",
+                self.approach,
+                f"must be a number of seconds in [0, settle = {self.settle:g}]",
+            )
         q0 = np.array(self.q0, dtype=np.float64)
         if q0.shape != (6,) or not np.all(np.isfinite(q0)):
             raise ConfigError("q0", self.q0, "must be 6 finite joint angles [rad]")
@@ -152,6 +168,15 @@ class CircleTask:
             2.0 * math.pi / self.period,
         )
         object.__setattr__(self, "_consts", consts)
+        if self.approach > 0.0:
+            axis = np.asarray(self.tilt_axis, dtype=np.float64)
+            n = float(np.linalg.norm(axis))
+            if not n > 0:
+                raise ConfigError("tilt_axis", self.tilt_axis, "must be a non-zero 3-vector")
+            tilt = _readonly(axis / n * math.radians(self.tilt_deg))
+        else:
+            tilt = _readonly(np.zeros(3))
+        object.__setattr__(self, "_tilt", tilt)
 
     @property
     def contact_x(self) -> float:
@@ -188,8 +213,25 @@ class CircleTask:
             return omega * self.ramp * integral, omega * s, omega * ds / self.ramp
         return omega * (self.ramp * 0.5 + (t - self.settle - self.ramp)), omega, 0.0
 
+    def _approaching(self, t: float) -> CartesianReference:
+        """The reference at a time t < ``approach``: from the start pose to the start point."""
+        tau = max(0.0, t / self.approach)
+        t2 = tau * tau
+        s = tau * t2 * (10.0 - 15.0 * tau + 6.0 * t2)
+        ds = 30.0 * t2 * (1.0 - 2.0 * tau + t2) / self.approach
+        dds = 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2) / self.approach**2
+        x, yc, zc, r, _ = self._consts
+        back, tilt = self.standoff, self._tilt
+        pos = np.array((x - (1.0 - s) * back, yc + r, zc))
+        rot = _readonly(so3_exp((1.0 - s) * tilt) @ WALL_ROTATION)
+        vel = np.array((ds * back, 0.0, 0.0, *(-ds * tilt)))
+        acc = np.array((dds * back, 0.0, 0.0, *(-dds * tilt)))
+        return trusted_reference(pos, rot, vel, acc, self._wrench)
+
     def reference(self, t: float) -> CartesianReference:
         """The reference at time t [s] (smooth; F_D along +X)."""
+        if t < self.approach and self.approach > 0.0:
+            return self._approaching(t)
         phi, dphi, ddphi = self.phase(t)
         x, yc, zc, r, _ = self._consts
         c, s = math.cos(phi), math.sin(phi)
@@ -264,13 +306,19 @@ class CircleTask:
             rd["acceleration"] = a
             rd["wrench"] = wrench
             append(ref)
+        if self.approach > 0.0:
+            approach = self.approach
+            for i, ti in enumerate(t.tolist()):
+                if ti < approach:
+                    out[i] = self._approaching(ti)
         return out
 
     def start_pose(self) -> FloatArray:
-        """The desired pose at t = 0, 4×4, base frame."""
+        """The start point's desired pose (where the circle begins), 4×4, base frame."""
+        x, yc, zc, r, _ = self._consts
         T = np.eye(4)
         T[:3, :3] = WALL_ROTATION
-        T[:3, 3] = self.reference(0.0).position
+        T[:3, 3] = (x, yc + r, zc)
         return T
 
 
@@ -334,6 +382,7 @@ def make_task(
         "tip_radius": tip_radius,
         "depth": DEPTHS[family],
         "center": where.center,
+        "approach": where.approach,
         "q0": np.zeros(6),
     }
     fields.update(overrides)

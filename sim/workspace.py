@@ -13,8 +13,10 @@ start pose is solved (its IK branch).
   on a grid scaled by the arm's reach R from its shoulder, each tried on every IK branch; a
   candidate counts when the largest circle (D = 0.3 m) and the tilted start pose off the wall
   are reached on one branch, continuously, inside the joint limits with a margin, with the
-  elbow behind the wall; the one with the smallest worst Jacobian condition number wins, and
-  its branch's start configuration is the hint.
+  elbow behind the wall, the circle's lowest point :data:`FLOOR_CLEARANCE` above the base
+  plane; the one with the smallest worst Jacobian condition number wins, and
+  its branch's start configuration is the hint. Its task approaches the wall in
+  :data:`APPROACH` seconds instead of the paper's step.
 """
 
 from __future__ import annotations
@@ -54,6 +56,16 @@ CIRCLE_POINTS = 24
 LARGEST_DIAMETER = 0.3
 #: How far behind the wall face the elbow must stay [m].
 ELBOW_CLEARANCE = 0.05
+#: Approach time of a found site's task [s]: the reference closes the start error (2 cm,
+#: 10°) along a smootherstep in 0.5 s, peak 0.65 rad/s about the tilt axis and 0.075 m/s
+#: toward the wall. The paper's step start, closed by the 50 rad/s inner PD, turns the wrist
+#: at ≈ 3 rad/s: the UR e-Series' rated 180°/s (π rad/s), and it strikes the wall at
+#: ≈ 0.2 m/s (a 25-110 N one-sample impact).
+APPROACH = 0.5
+#: How far above the base plane (the floor the arm stands on, the guard's keep-in box floor)
+#: the circle's lowest point must stay [m]: 2.5× the box's 40 mm tolerance band, so that the
+#: task never enters the band (where the guard reduces speed) with the tool's tracking error.
+FLOOR_CLEARANCE = 0.1
 #: Fractions of the reach R: wall distance in front of the shoulder, circle centre's lateral
 #: offset and height relative to the shoulder.
 WALL_FRACTIONS = (0.45, 0.55, 0.65, 0.75)
@@ -71,12 +83,15 @@ class TaskSite:
         hint: A configuration of the arm (6,) [rad] on the start pose's IK branch.
         condition: Worst Jacobian condition number along the largest circle (NaN: not
             measured, a site given by hand).
+        approach: The task's approach time from its start pose to the wall [s]
+            (:class:`sim.task.CircleTask` ``approach``; 0: the paper's step).
     """
 
     wall_x: float
     center: tuple[float, float]
     hint: tuple[float, ...]
     condition: float = math.nan
+    approach: float = 0.0
 
 
 #: The paper's site for the Puma 560 (both parameter sets).
@@ -145,6 +160,8 @@ def _find_site(robot: Robot, tip_radius: float) -> TaskSite:
             yc = round(float(shoulder[1] + fy * reach), 3)
             for fz in HEIGHT_FRACTIONS:
                 zc = round(float(shoulder[2] + fz * reach), 3)
+                if zc - r < FLOOR_CLEARANCE:
+                    continue
                 poses = []
                 start = np.eye(4)
                 start[:3, :3] = WALL_ROTATION
@@ -209,7 +226,7 @@ def _score(
             continue
         cond = max(float(np.linalg.cond(robot.jacobian(q))) for q in qs)
         if best is None or cond < best.condition:
-            best = TaskSite(wall_x, center, tuple(float(v) for v in qs[0]), cond)
+            best = TaskSite(wall_x, center, tuple(float(v) for v in qs[0]), cond, APPROACH)
     return best
 
 
@@ -264,7 +281,9 @@ def scheme_settings(task: CircleTask) -> dict[str, float]:
 
 
 __all__ = [
+    "APPROACH",
     "DEFAULT_ROBOT",
+    "FLOOR_CLEARANCE",
     "KNOWN_SITES",
     "PUMA_HINT",
     "PUMA_SITE",

@@ -12,8 +12,12 @@ With x, y, z the columns of T06's rotation and p its position:
   with z1 = (sin θ1, −cos θ1, 0), p5·z1 = d4, so θ1 = ψ + π/2 ± acos(d4/r),
   ψ = atan2(p5y, p5x), r = |p5xy|. ``right`` takes +acos, ``left`` −acos.
 * **Wrist 5.** cos θ5 = z·z1; ``noflip`` takes sin θ5 ≥ 0, ``flip`` sin θ5 < 0.
-* **Wrist 6.** z1 seen in frame 6 is (s5 c6, −s5 s6, c5): θ6 = atan2(−y·z1/s5, x·z1/s5). At
-  the wrist singularity (|s5| < WRIST_SINGULAR_EPS) θ6 is taken from the hint.
+* **Wrist 6.** z1 seen in frame 6 is (s5 c6, −s5 s6, c5): θ6 = atan2(−y·z1/s5, x·z1/s5), and
+  |s5| = |(x·z1, y·z1)| (accurate near θ5 = 0, where √(1 − c5²) is not). At the wrist
+  singularity (|s5| < WRIST_SINGULAR_EPS) θ6 is free: it is taken from the hint, moved to the
+  nearest end of the arc of θ6 for which the planar arm reaches frame 4's origin (θ6 moves that
+  origin on a circle of radius d5; a hint off that arc would make a reachable pose look
+  unreachable, e.g. a stretched arm).
 * **Planar arm.** Frame 4's origin p4 = p5 + d5·(s6 x + c6 y), in the arm plane
   (X, Y) = (p4·(c1, s1, 0), p4z − d1); cos θ3 = (X² + Y² − a2² − a3²)/(2 a2 a3); ``up`` is
   the root with a2·a3·sin θ3 ≤ 0 (sin θ3 ≤ 0 on UR arms, whose a2, a3 < 0), ``down`` the
@@ -44,7 +48,7 @@ from controllers.ik.base import (
     reference_kernel,
     zeros6,
 )
-from controllers.ik.compiled import Kernel
+from controllers.ik.compiled import Kernel, kernel
 from controllers.types import FloatArray
 
 _PI = math.pi
@@ -52,6 +56,9 @@ _HALF_PI = 0.5 * math.pi
 _TWO_PI = 2.0 * math.pi
 _EPS = WRIST_SINGULAR_EPS
 _TOL = REACH_TOL
+#: Below this |sin θ5| [-], θ6 (known to ~1e-16/|sin θ5|) is checked against the planar
+#: arm's reach (see the module docstring).
+_NEAR_WRIST = 1e-4
 
 
 @dataclass(frozen=True, eq=False)
@@ -108,7 +115,57 @@ class URParameters:
         )
 
 
-def _build(pose_in_frames: Callable[..., tuple[float, ...]]) -> Callable[..., float]:
+def _reachable_wrist6(
+    h6: float,
+    X5: float,
+    Y5: float,
+    ux: float,
+    uy: float,
+    vx: float,
+    vy: float,
+    d5: float,
+    reach_max: float,
+    reach_min: float,
+    s5: float,
+) -> float:
+    """θ6 at the wrist singularity: the hint ``h6``, or the nearest angle the planar arm reaches.
+
+    With sin θ5 = 0, θ6 is free, but it places frame 4's origin on a circle of radius d5 about
+    frame 5's: in the arm plane P4 = P5 + d5·(sin θ6·u + cos θ6·v), u and v the plane's
+    coordinates of the tool's x and y axes. |P4|² = A + B·cos(θ6 − β) − e with
+    0 ≤ e ≤ d5²·s5² (u and v are orthonormal but for the tool axes' components along z1, of
+    size |s5|) must lie in [reach_min², reach_max²] (the planar arm's annulus); θ6 = ``h6``
+    when A + B·cos(θ6 − β) lies in [reach_min² + d5²·s5², reach_max²], else the end of that
+    arc nearest ``h6`` (``h6`` unchanged when there is none: the branch is then left out).
+    """
+    a = X5 * X5 + Y5 * Y5 + d5 * d5
+    bs = 2.0 * d5 * (X5 * ux + Y5 * uy)
+    bc = 2.0 * d5 * (X5 * vx + Y5 * vy)
+    b = math.sqrt(bs * bs + bc * bc)
+    if b == 0.0:
+        return h6
+    beta = math.atan2(bs, bc)
+    hi = (reach_max * reach_max - a) / b
+    lo = (reach_min * reach_min + d5 * d5 * s5 * s5 - a) / b
+    if hi < -1.0 or lo > 1.0:
+        return h6
+    dmin = math.acos(min(1.0, hi))
+    dmax = math.acos(max(-1.0, lo))
+    delta = (h6 - beta + _PI) % _TWO_PI - _PI
+    mag = abs(delta)
+    if dmin <= mag <= dmax:
+        return h6
+    mag = dmin if mag < dmin else dmax
+    return beta + (mag if delta >= 0.0 else -mag)
+
+
+#: The free wrist angle at the singularity (``WRIST6.py_func`` the reference).
+WRIST6 = kernel(_reachable_wrist6)
+
+
+def _build(
+    pose_in_frames: Callable[..., tuple[float, ...]], reachable_wrist6: Callable[..., float]
+) -> Callable[..., float]:
     def solve(c: FloatArray, pose: FloatArray, hint: FloatArray, buf: FloatArray) -> float:
         """All eight UR solutions of ``pose`` (4×4); see :mod:`controllers.ik.base`."""
         d1, a2, a3, d4, d5, d6 = c[0], c[1], c[2], c[3], c[4], c[5]
@@ -121,6 +178,8 @@ def _build(pose_in_frames: Callable[..., tuple[float, ...]]) -> Callable[..., fl
         h0 = c[12] * hint[0] + c[6]
         h1 = c[13] * hint[1] + c[7]
         h5 = c[17] * hint[5] + c[11]
+        reach_max = abs(a2) + abs(a3)
+        reach_min = abs(abs(a2) - abs(a3))
         r = math.sqrt(p5x * p5x + p5y * p5y)
         ad4 = abs(d4)
         if r < ad4:
@@ -138,16 +197,33 @@ def _build(pose_in_frames: Callable[..., tuple[float, ...]]) -> Callable[..., fl
             th1 = psi + _HALF_PI + (phi if ks == 0 else -phi)
             c1, s1 = math.cos(th1), math.sin(th1)
             c5 = min(1.0, max(-1.0, zx * s1 - zy * c1))
-            s5a = math.sqrt(1.0 - c5 * c5)
             xz1 = xx * s1 - xy * c1
             yz1 = yx * s1 - yy * c1
+            # |sin θ5| from z1's components along x and y: no cancellation near θ5 = 0, π
+            s5a = math.sqrt(xz1 * xz1 + yz1 * yz1)
             th5a = math.atan2(s5a, c5)
-            th6a = h5 if s5a < _EPS else math.atan2(-yz1, xz1)
+            # the planar arm's coordinates of frame 5's origin and of the tool's x and y axes
+            X5 = p5x * c1 + p5y * s1
+            Y5 = p5z - d1
+            uX, vX = xx * c1 + xy * s1, yx * c1 + yy * s1
+            if s5a >= _EPS:
+                th6a = math.atan2(-yz1, xz1)
+            else:  # θ6 free: the hint's, moved onto the arc the planar arm reaches
+                th6a = reachable_wrist6(h5, X5, Y5, uX, xz, vX, yz, d5, reach_max, reach_min, s5a)
             for kw in range(2):
                 # flip: (θ5, θ6) → (−θ5, θ6 + π)
                 s5 = s5a if kw == 0 else -s5a
                 th5 = th5a if kw == 0 else -th5a
                 th6 = th6a if kw == 0 or s5a < _EPS else th6a + _PI
+                if _EPS <= s5a < _NEAR_WRIST:
+                    # θ6 is known to ~1e-16/s5 only: where that rounding alone puts frame 4
+                    # out of the planar arm's reach (arm stretched), move θ6 onto the arc;
+                    # the orientation then changes by s5·|Δθ6| ≤ REACH_TOL at most
+                    th6r = reachable_wrist6(
+                        th6, X5, Y5, uX, xz, vX, yz, d5, reach_max, reach_min, s5a
+                    )
+                    if s5a * abs((th6r - th6 + _PI) % _TWO_PI - _PI) <= _TOL:
+                        th6 = th6r
                 c6, s6 = math.cos(th6), math.sin(th6)
                 p4x = p5x + d5 * (s6 * xx + c6 * yx)
                 p4y = p5y + d5 * (s6 * xy + c6 * yy)
@@ -194,11 +270,11 @@ def _build(pose_in_frames: Callable[..., tuple[float, ...]]) -> Callable[..., fl
 
 
 #: The UR solver (``SOLVE.py_func`` is the Python reference).
-SOLVE = Kernel(_build, (POSE_IN_FRAMES,))
+SOLVE = Kernel(_build, (POSE_IN_FRAMES, WRIST6))
 #: The UR solver with the nearest-solution selection, one compiled call.
 SOLVE_NEAR = near_kernel(SOLVE)
 #: The UR hot path's array form of the nearest solution (see
 #: :func:`~controllers.ik.base.reference_kernel`), one compiled call.
 SOLVE_NEAR_REFERENCE = reference_kernel(SOLVE_NEAR)
 
-__all__ = ["SOLVE", "SOLVE_NEAR", "SOLVE_NEAR_REFERENCE", "URParameters"]
+__all__ = ["SOLVE", "SOLVE_NEAR", "SOLVE_NEAR_REFERENCE", "WRIST6", "URParameters"]

@@ -72,6 +72,14 @@ def _limits(
 
 
 # -- UR e-Series (UR's published DH, masses and centres of mass) ---------------------------------
+#: Gear ratio of every UR e-Series joint (harmonic drives) [-] (unverified here).
+UR_GEAR_RATIO = 101.0
+#: Reflected motor inertia J_m·G² of every UR e-Series joint [kg·m²]: the armature of MuJoCo
+#: Menagerie's UR5e and UR10e models (stated there as not carefully tuned): an unverified
+#: estimate, of the order of a small frameless motor's rotor (≈ 1e-5 kg·m²) through 101:1.
+UR_ARMATURE = 0.1
+#: The motor-side rotor inertia that gives :data:`UR_ARMATURE` [kg·m²].
+UR_MOTOR_INERTIA = UR_ARMATURE / UR_GEAR_RATIO**2
 _UR_ALPHA = (_HALF_PI, 0.0, 0.0, _HALF_PI, -_HALF_PI, 0.0)
 # per link: cylinder (length [m], radius [m], axis in the DH frame) of the inertia estimate
 _UR_SHAPES = (
@@ -105,8 +113,8 @@ def _ur_e(
                 mass=mass[i],
                 com=com[i],
                 inertia=cylinder_inertia(mass[i], length, radius, axis),
-                motor_inertia=0.0,
-                gear_ratio=1.0,
+                motor_inertia=UR_MOTOR_INERTIA,
+                gear_ratio=UR_GEAR_RATIO,
             )
         )
     return RobotDescription(

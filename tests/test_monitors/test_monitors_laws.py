@@ -253,7 +253,12 @@ class TestSensorSanity:
         _, out = self._seq(base_obs, [[-15.0, 0, 0], [-15.0, 80.0, 0], [-15.0, 0.5, 0]])
         assert out[1].reaction == Reaction.PASS
         assert out[2].reaction == Reaction.STOP1 and "spike" in out[2].reason
-        # a real impact that stays is not a spike
+        # a real impact that stays is not a spike, nor one that peaks for one sample
+        _, out = self._seq(base_obs, [[0.0, 0, 0], [0.0, 0, 0], [-92.0, 0, 0], [-12.0, 0, 0]])
+        assert {v.reaction for v in out} == {Reaction.PASS}
+        # a spike in free space that comes back to 0 is one
+        _, out = self._seq(base_obs, [[0.0, 0, 0], [0.0, 0, 0], [-92.0, 0, 0], [0.0, 0, 0]])
+        assert out[3].reaction == Reaction.STOP1 and "spike" in out[3].reason
         _, out = self._seq(base_obs, [[0.0, 0, 0], [-80.0, 0, 0], [-90.0, 0, 0], [-95.0, 0, 0]])
         assert {v.reaction for v in out} == {Reaction.PASS}
         _, out = self._seq(base_obs, [[-600.0, 0, 0]])

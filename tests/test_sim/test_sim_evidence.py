@@ -146,7 +146,7 @@ def _meta(out: Path, **fields: Any) -> None:
     ("extra", "needle"),
     [
         (["--kinds", "force_nan,quake"], "unknown fault kind quake; valid: force_dropout"),
-        (["--robot", "ur5e"], "unknown robot 'ur5e'; valid: puma560"),
+        (["--robot", "ur3"], "unknown robot 'ur3'; valid: puma560, kr6r700sixx"),
         (["--task", "spiral"], "unknown task 'spiral'; valid: circle"),
         (["--seeds", "0"], "invalid --seeds '0'; valid: an integer in [1,"),
         (["--executor", "mpi://x"], "valid: serial, process, dask://HOST:PORT"),

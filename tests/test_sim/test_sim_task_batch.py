@@ -22,6 +22,8 @@ _TRACE_ARRAYS = (
     "ref_rot", "ref_wrench", "delivered",
 )  # fmt: skip
 _TASKS = {family: make_task(family) for family in ("impedance", "admittance", "hybrid")}
+# The approach start (a found site's): the same tasks with a 0.5 s approach.
+_TASKS.update({f"{f}-approach": make_task(f, approach=0.5) for f in list(_TASKS)})
 
 
 def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
@@ -33,7 +35,17 @@ def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
 _times = st.lists(
     st.one_of(
         st.floats(-0.5, 10.0, allow_nan=False),
-        st.sampled_from([0.0, 1.0, 1.5, np.nextafter(1.0, 2.0), np.nextafter(1.5, 0.0)]),
+        st.sampled_from(
+            [
+                0.0,
+                0.5,
+                1.0,
+                1.5,
+                np.nextafter(0.5, 0.0),
+                np.nextafter(1.0, 2.0),
+                np.nextafter(1.5, 0.0),
+            ]
+        ),
     ),
     max_size=40,
 )
@@ -131,3 +143,22 @@ def test_loop_falls_back_to_per_call_off_the_predicted_clock(
 def test_a_short_batch_is_refused() -> None:
     with pytest.raises(ValueError, match="references for"):
         _run(_Counting(_TASKS["hybrid"], drop=1), 0.01)
+
+
+def test_approach_goes_from_the_start_pose_to_the_start_point_smoothly() -> None:
+    """With ``approach`` > 0 the reference starts at the robot's start pose (standoff, tilt) and
+    reaches the start point at ``approach`` with zero velocity; it is continuous on the way."""
+    from sim.task import initial_pose
+
+    task = _TASKS["hybrid-approach"]
+    T0 = initial_pose(task.start_pose(), task.standoff, task.tilt_deg, task.tilt_axis)
+    first, last = task.reference(0.0), task.reference(task.approach)
+    np.testing.assert_allclose(first.position, T0[:3, 3], atol=1e-15, rtol=0.0)
+    np.testing.assert_allclose(first.rotation, T0[:3, :3], atol=1e-15, rtol=0.0)
+    np.testing.assert_allclose(last.position, task.start_pose()[:3, 3], atol=1e-15, rtol=0.0)
+    end = task.reference(np.nextafter(task.approach, 0.0))
+    assert np.abs(end.velocity).max() < 1e-9 and np.abs(first.velocity).max() == 0.0
+    # the velocity is the derivative of the position (central differences, 1 µs)
+    h, t = 1e-6, 0.2
+    dp = (task.reference(t + h).position - task.reference(t - h).position) / (2 * h)
+    np.testing.assert_allclose(task.reference(t).velocity[:3], dp, atol=1e-6, rtol=1e-6)
