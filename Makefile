@@ -72,10 +72,12 @@ bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'
 	$(PY) benchmarks/run_all.py
 
-# Re-runs the nominal tasks and the sweep behind the docs' experiment tables (docs/generated/).
+# Re-runs the nominal tasks and the sweep behind the docs' experiment tables (docs/generated/):
+# the paper's Puma 560, then every built-in arm side by side (benchmarks/robots_table.py).
 EXPERIMENT_SAMPLES ?= 10
 experiments: $(STAMP)
 	$(PY) docs/_scripts/experiments.py --samples $(EXPERIMENT_SAMPLES) --workers 2
+	$(PY) benchmarks/robots_table.py --out docs/generated --sweep-samples $(EXPERIMENT_SAMPLES) --workers 2
 
 clean:
 	rm -rf $(VENV) $(OUT) site .pytest_cache .mypy_cache .ruff_cache .hypothesis

@@ -2,11 +2,12 @@
 
 :func:`monitors.default_monitors` takes the joint, speed and torque limits and the singularity
 geometry from the robot itself (:meth:`monitors.SingularityConfig.for_robot`). Two defaults are
-cell geometry, the Puma 560's reach (from Corke's Robotics Toolbox model); for another arm
-:func:`guard_monitors` takes them from its own reach R from its shoulder point
-(:func:`sim.workspace.shoulder_and_reach`): the workspace keep-in box (shoulder ± (R +
-:data:`BOX_MARGIN`) in x and y, from the base plane to R + :data:`BOX_MARGIN` above the
-shoulder) and the sensor monitor's residual lever arm (``residual_reach`` = R).
+cell geometry, the classic Puma 560's reach (from Corke's Robotics Toolbox model); for any
+other arm (the paper's Table 1 Puma included) :func:`guard_monitors` takes them from its own
+reach R from its shoulder point (:func:`sim.workspace.shoulder_and_reach`): the workspace
+keep-in box (shoulder ± (R + :data:`BOX_MARGIN`) in x and y, from the floor
+(:func:`sim.workspace.floor_height`) to R + :data:`BOX_MARGIN` above the shoulder) and the
+sensor monitor's residual lever arm (``residual_reach`` = R).
 """
 
 from __future__ import annotations
@@ -16,7 +17,10 @@ from monitors import default_monitors
 from monitors.base import Monitor
 from monitors.sensor import SensorSanityConfig, SensorSanityMonitor
 from monitors.workspace import WorkspaceConfig
-from sim.workspace import shoulder_and_reach
+from sim.workspace import DEFAULT_ROBOT, floor_height, shoulder_and_reach
+
+#: The arm whose reach :func:`monitors.default_monitors`' cell geometry is.
+PUMA = DEFAULT_ROBOT
 
 #: Margin of the keep-in box beyond the arm's reach [m].
 BOX_MARGIN = 0.1
@@ -25,15 +29,17 @@ BOX_MARGIN = 0.1
 def guard_monitors(robot: Robot) -> list[Monitor]:
     """The default monitor set for ``robot`` in its cell.
 
-    The Puma family: :func:`monitors.default_monitors` as it is. Any other arm: the same set
-    with the workspace box and the sensor's residual lever arm from the arm's reach (see the
-    module docstring).
+    The classic Puma 560 (``puma560``): :func:`monitors.default_monitors` as it is. Any other
+    arm: the same set with the workspace box and the sensor's residual lever arm from the
+    arm's reach (see the module docstring).
     """
-    if robot.family == "puma":
+    if robot.name == PUMA:
         return default_monitors(robot)
     (sx, sy, sz), reach = shoulder_and_reach(robot)
     r = reach + BOX_MARGIN
-    box = WorkspaceConfig(lower=(sx - r, sy - r, 0.0), upper=(sx + r, sy + r, sz + r))
+    box = WorkspaceConfig(
+        lower=(sx - r, sy - r, floor_height(robot)), upper=(sx + r, sy + r, sz + r)
+    )
     sensor = SensorSanityMonitor(SensorSanityConfig(residual_reach=reach))
     return [
         sensor if isinstance(m, SensorSanityMonitor) else m
@@ -41,4 +47,4 @@ def guard_monitors(robot: Robot) -> list[Monitor]:
     ]
 
 
-__all__ = ["BOX_MARGIN", "guard_monitors"]
+__all__ = ["BOX_MARGIN", "PUMA", "guard_monitors"]

@@ -6,15 +6,15 @@ workspace differs. A :class:`TaskSite` holds that placement: the wall face ``wal
 circle centre ``center`` (y, z) and ``hint``, a regular configuration of the arm near which the
 start pose is solved (its IK branch).
 
-* The Puma 560 (both parameter sets) keeps the paper's site: wall x = 0.61 m, centre
+* The Puma 560 (``puma560``) keeps the paper's site: wall x = 0.61 m, centre
   (−0.15, 0.60) m, hint (0, 0.80, −3.42, 0, 1.04, 0) rad (right arm, elbow up, no flip; a
   survey of the classic Puma: |q5| ≥ 42°, cond J ≤ 9.2 along the circles).
 * Any other arm gets its site from its reach (:func:`find_site`): candidate walls and centres
   on a grid scaled by the arm's reach R from its shoulder, each tried on every IK branch; a
   candidate counts when the largest circle (D = 0.3 m) and the tilted start pose off the wall
   are reached on one branch, continuously, inside the joint limits with a margin, with the
-  elbow behind the wall, the circle's lowest point :data:`FLOOR_CLEARANCE` above the base
-  plane; the one with the smallest worst Jacobian condition number wins, and
+  elbow behind the wall, the circle's lowest point :data:`FLOOR_CLEARANCE` above the floor
+  (:func:`floor_height`); the one with the smallest worst Jacobian condition number wins, and
   its branch's start configuration is the hint. Its task approaches the wall in
   :data:`APPROACH` seconds instead of the paper's step.
 """
@@ -62,15 +62,15 @@ ELBOW_CLEARANCE = 0.05
 #: at ≈ 3 rad/s: the UR e-Series' rated 180°/s (π rad/s), and it strikes the wall at
 #: ≈ 0.2 m/s (a 25-110 N one-sample impact).
 APPROACH = 0.5
-#: How far above the base plane (the floor the arm stands on, the guard's keep-in box floor)
-#: the circle's lowest point must stay [m]: 2.5× the box's 40 mm tolerance band, so that the
+#: How far above the floor (:func:`floor_height`, the guard's keep-in box floor) the
+#: circle's lowest point must stay [m]: 2.5× the box's 40 mm tolerance band, so that the
 #: task never enters the band (where the guard reduces speed) with the tool's tracking error.
 FLOOR_CLEARANCE = 0.1
 #: Fractions of the reach R: wall distance in front of the shoulder, circle centre's lateral
 #: offset and height relative to the shoulder.
 WALL_FRACTIONS = (0.45, 0.55, 0.65, 0.75)
 LATERAL_FRACTIONS = (-0.3, -0.15, 0.0, 0.15, 0.3)
-HEIGHT_FRACTIONS = (-0.3, -0.15, 0.0, 0.15, 0.3)
+HEIGHT_FRACTIONS = (-0.3, -0.15, 0.0, 0.15, 0.3, 0.45)
 
 
 @dataclass(frozen=True)
@@ -94,10 +94,11 @@ class TaskSite:
     approach: float = 0.0
 
 
-#: The paper's site for the Puma 560 (both parameter sets).
+#: The paper's site for the Puma 560 (the classic parameter set; the paper's Table 1 set,
+#: ``puma560-paper``, does not reach its start pose there: 0.17 m beyond the wrist's reach).
 PUMA_SITE = TaskSite(0.61, (-0.15, 0.60), PUMA_HINT)
 #: Sites given by arm name.
-KNOWN_SITES = {"puma560": PUMA_SITE, "puma560-paper": PUMA_SITE}
+KNOWN_SITES = {"puma560": PUMA_SITE}
 
 
 def shoulder_and_reach(robot: Robot) -> tuple[FloatArray, float]:
@@ -112,6 +113,18 @@ def shoulder_and_reach(robot: Robot) -> tuple[FloatArray, float]:
     reach = sum(float(np.linalg.norm(j.origin)) for j in joints[2:])
     reach += float(np.linalg.norm(desc.flange[0])) + abs(desc.tool_offset)
     return T[:3, 3].copy(), reach
+
+
+def floor_height(robot: Robot) -> float:
+    """The floor the arm stands on, as a height in its base frame [m].
+
+    The base plane z = 0 when the shoulder (joint 2's origin at q = 0) lies above it: the
+    base frame is the mounting flange (the classic Puma 560 on its pedestal, the UR and KUKA
+    arms). An arm whose base frame is at its shoulder (the paper's Table 1 Puma, S1 = 0) does
+    not say where it is mounted: its floor is taken a reach R below the shoulder, out of reach.
+    """
+    (_, _, sz), reach = shoulder_and_reach(robot)
+    return 0.0 if sz > 0.0 else float(sz) - reach
 
 
 def site_for(robot: Robot, tip_radius: float = 0.01) -> TaskSite:
@@ -150,6 +163,7 @@ def _find_site(robot: Robot, tip_radius: float) -> TaskSite:
     from sim.task import STANDOFF, TILT_AXIS, TILT_DEG, WALL_ROTATION, initial_pose
 
     shoulder, reach = shoulder_and_reach(robot)
+    floor = floor_height(robot)
     r = 0.5 * LARGEST_DIAMETER
     phis = np.linspace(0.0, 2.0 * math.pi, CIRCLE_POINTS, endpoint=False)
     best: TaskSite | None = None
@@ -160,7 +174,7 @@ def _find_site(robot: Robot, tip_radius: float) -> TaskSite:
             yc = round(float(shoulder[1] + fy * reach), 3)
             for fz in HEIGHT_FRACTIONS:
                 zc = round(float(shoulder[2] + fz * reach), 3)
-                if zc - r < FLOOR_CLEARANCE:
+                if zc - r < floor + FLOOR_CLEARANCE:
                     continue
                 poses = []
                 start = np.eye(4)
@@ -290,6 +304,7 @@ __all__ = [
     "TaskSite",
     "arm",
     "find_site",
+    "floor_height",
     "scheme_settings",
     "setup",
     "shoulder_and_reach",

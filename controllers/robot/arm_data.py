@@ -10,6 +10,10 @@ Sources (each arm's ``description.source`` repeats its own):
   limits ±360° on every joint, speeds and maximum joint torques as UR's e-Series data sheets
   give them (UR5e: 180°/s, 150 N·m on joints 1–3 and 28 N·m on 4–6; UR10e: 120°/s on joints
   1–2 and 180°/s on 3–6, 330, 330, 150, 56, 56, 56 N·m) *(as recalled, unverified here)*.
+  Each joint's reflected motor inertia J_m·G² is 0.1 kg·m², the armature of MuJoCo Menagerie's
+  UR5e and UR10e models (stated there as not carefully tuned), through a 101:1 harmonic drive
+  (*unverified estimate*): UR publishes neither figure, and without any the wrist joints weigh
+  about a hundredth of what a geared joint does (M₆₆ ≈ 4·10⁻⁴ kg·m² on the UR5e).
 * ``ur5`` (CB3) — the joint origins, axes and link inertials of the ROS-Industrial
   ``ur_description`` UR5 URDF (as shipped by example-robot-data), whose geometry is UR's
   published CB3 DH (d1 = 0.089159, a2 = −0.425, a3 = −0.39225, d4 = 0.10915, d5 = 0.09465,
@@ -124,7 +128,8 @@ def _ur_e(
 
 _UR_SOURCE = (
     "Universal Robots, 'DH parameters for calculations of kinematics and dynamics' (DH, masses, "
-    "centres of mass); inertia tensors: solid-cylinder estimates (unverified); limits: UR "
+    "centres of mass); inertia tensors: solid-cylinder estimates (unverified); reflected motor "
+    "inertia 0.1 kg·m² per joint: MuJoCo Menagerie's armature (unverified); limits: UR "
     "e-Series data sheet values (joint range, speeds, maximum joint torques; unverified here)"
 )
 

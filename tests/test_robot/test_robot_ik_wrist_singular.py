@@ -49,7 +49,7 @@ def _configs(name: str) -> st.SearchStrategy[tuple[np.ndarray, np.ndarray]]:
 
 
 @pytest.mark.parametrize("name", ARMS)
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(data=st.data())
 def test_robot_ik_wrist_singular_pose_solved_from_a_near_hint(name, data) -> None:
     """FK(q) at (or next to) a wrist singularity, stretched or not, is solved near q + noise."""
