@@ -86,10 +86,13 @@ bench: $(STAMP)
 	$(PY) -m pip install --quiet -e '.[bench]'
 	$(PY) benchmarks/run_all.py
 
-# Re-runs the nominal tasks, the sweep and the curved-surface comparison behind the docs' experiment tables (docs/generated/).
+# Re-runs the nominal tasks and the sweep behind the docs' experiment tables (docs/generated/):
+# the paper's Puma 560, every built-in arm side by side (benchmarks/robots_table.py), and the
+# curved-surface comparison.
 EXPERIMENT_SAMPLES ?= 10
 experiments: $(STAMP)
 	$(PY) docs/_scripts/experiments.py --samples $(EXPERIMENT_SAMPLES) --workers 2
+	$(PY) benchmarks/robots_table.py --out docs/generated --sweep-samples $(EXPERIMENT_SAMPLES) --workers 2
 	$(PY) docs/_scripts/curved.py --samples 3 --workers 2
 
 clean:

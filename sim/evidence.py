@@ -48,8 +48,16 @@ from sim.evidence_files import (
 )
 from sim.evidence_summary import summarise
 
-ROBOTS = ("puma560",)
-"""The arms a campaign can run (the fault scenarios' plant)."""
+
+def _robots() -> tuple[str, ...]:
+    from controllers.robot import robot_names
+    from sim.workspace import DEFAULT_ROBOT
+
+    return (DEFAULT_ROBOT, *(n for n in robot_names() if n != DEFAULT_ROBOT))
+
+
+ROBOTS = _robots()
+"""The arms a campaign can run (every built-in arm, the paper's Puma 560 first: the default)."""
 TASKS = ("circle",)
 """The tasks a campaign can run (each scenario's scheme on the paper's circle task)."""
 CONFIDENCE = 0.95
@@ -74,6 +82,8 @@ class FaultRun:
         seed: The case's seed (onset time and magnitude).
         without: Default monitors left out of the guard (empty for evidence).
         channels: The guard's architecture (1 or 2).
+        robot: The built-in arm (its plant, task site and monitors; see
+            :func:`sim.faults.outcome.run_scenario`).
     """
 
     index: int
@@ -81,16 +91,21 @@ class FaultRun:
     seed: int
     without: tuple[str, ...] = ()
     channels: int = 1
+    robot: str = ROBOTS[0]
 
 
 def make_runs(
-    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = (), channels: int = 1
+    kinds: Iterable[str],
+    seeds: Iterable[int],
+    without: Iterable[str] = (),
+    channels: int = 1,
+    robot: str = ROBOTS[0],
 ) -> list[FaultRun]:
     """Every (kind, seed) in a fixed order: kind by kind, seeds ascending."""
     seeds, leave_out = tuple(seeds), tuple(sorted(without))
     kinds = tuple(kinds)
     return [
-        FaultRun(i * len(seeds) + j, kind, seed, leave_out, channels)
+        FaultRun(i * len(seeds) + j, kind, seed, leave_out, channels, robot)
         for i, kind in enumerate(kinds)
         for j, seed in enumerate(seeds)
     ]
@@ -102,7 +117,12 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
 
     scenario = SCENARIOS[run.kind]
     o = run_scenario(
-        scenario, guarded=True, seed=run.seed, without=run.without, channels=run.channels
+        scenario,
+        guarded=True,
+        seed=run.seed,
+        without=run.without,
+        channels=run.channels,
+        robot=run.robot,
     )
     detected = o.detected_after
     if detected is None:
@@ -140,6 +160,8 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
         record["without"] = list(run.without)
     if run.channels != 1:
         record["channels"] = run.channels
+    if run.robot != ROBOTS[0]:
+        record["robot"] = run.robot
     return record
 
 
@@ -212,7 +234,7 @@ def run_evidence(
         "without": sorted(without),
         "architecture": architecture,
     }
-    plan = make_runs(kinds, seeds, without, ARCHITECTURES[architecture])
+    plan = make_runs(kinds, seeds, without, ARCHITECTURES[architecture], robot)
     out.mkdir(parents=True, exist_ok=True)
     meta_path, runs_path, campaign_path = out / META, out / RUNS, out / CAMPAIGN
     if resume:
