@@ -1,18 +1,20 @@
 schema_version: '1'
 uid: SRP-REDUCED-SPEED-2CH
-revision: 1
+revision: 2
 status: draft
 active: true
-title: 'Reduced speed while a person is present: two channels (design, not implemented)'
+title: 'Reduced speed while a person is present: two channels (as simulated)'
 function: {uid: SF-REDUCED-SPEED, fingerprint: DA3jXaJSB3hq-CmQJqc4Pv1uQyOeWn-TWVtUcAF-CJE}
 architecture: two_channel
-implemented: false
-description: 'The speed measurement, logic and drive path are those of SF-TCP-SPEED; the presence
-  input device is the cell''s (the integrator''s). The architecture the two-channel mode provides:
-  a safety controller with its own encoders (and, for force, a diverse force estimate from the drive
-  currents), cross-monitoring the control computer, and a second shut-off path by safe torque off
-  and the holding brakes. The plant and guard do not implement it: these numbers verify the design,
-  they are not a claim about forceguard as built.'
+implemented: true
+description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant
+  and the guard: the guard runs as the monitoring channel on its own readings with its own model,
+  reads the cell input, cross-monitors the control computer''s readings (a discrepancy is itself a
+  stop), and stops through both safe-torque-off inputs and both brake outputs, never through the controller''s
+  command path. As for every function, the presence input device is the cell''s (the integrator''s).
+  On an arm, channel B is a safety controller with these inputs and outputs; the component data are
+  assumptions (unverified). In simulation the monitoring channel runs in the controller''s process:
+  the common-cause measures below are design requirements of the hardware, not shown by the simulator.'
 subsystems:
 - name: Sensors
   role: input

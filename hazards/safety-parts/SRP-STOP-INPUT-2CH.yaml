@@ -1,18 +1,21 @@
 schema_version: '1'
 uid: SRP-STOP-INPUT-2CH
-revision: 1
+revision: 2
 status: draft
 active: true
-title: 'Protective-stop input and latch: two channels (design, not implemented)'
+title: 'Protective-stop input and latch: two channels (as simulated)'
 function: {uid: SF-STOP-INPUT, fingerprint: ImKPdaVkpkHIeAl8TqRSB-v2GmNdvxrg6q2A52mYASg}
 architecture: two_channel
-implemented: false
-description: 'Logic and drive path as for every monitor; the protective-stop input device and its
-  wiring are the cell''s (the integrator''s), outside this part. The architecture the two-channel
-  mode provides: a safety controller with its own encoders (and, for force, a diverse force estimate
-  from the drive currents), cross-monitoring the control computer, and a second shut-off path by safe
-  torque off and the holding brakes. The plant and guard do not implement it: these numbers verify
-  the design, they are not a claim about forceguard as built.'
+implemented: true
+description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant
+  and the guard: the guard runs as the monitoring channel on its own readings with its own model,
+  reads the cell input, cross-monitors the control computer''s readings (a discrepancy is itself a
+  stop), and stops through both safe-torque-off inputs and both brake outputs, never through the controller''s
+  command path. As for every function, the protective-stop input device and its wiring are the cell''s
+  (the integrator''s), outside this part. On an arm, channel B is a safety controller with these inputs
+  and outputs; the component data are assumptions (unverified). In simulation the monitoring channel
+  runs in the controller''s process: the common-cause measures below are design requirements of the
+  hardware, not shown by the simulator.'
 subsystems:
 - name: Logic
   role: logic

@@ -106,6 +106,7 @@ def stopping(scheme: str, stop: Reaction, *, onset: float = 2.0) -> tuple[float,
         monitors,
         kinematics=plant.robot,
         control_period=plant.control_period,
+        actuators=plant,  # the stop switches the plant's STO and brakes, as in a cell
     )
     hooks = FaultSet([f"stop_demand@{onset:g}"])
     trace = simulate(plant, guarded, task, onset + 1.5, hooks, scheme=scheme)
