@@ -2,7 +2,7 @@
 
 For each arm and each of the six schemes: the rms force error and rms radial error over the
 steady part (the paper's figures), the peak contact force, the time to contact, and how many
-events the default monitors (:func:`sim.guarding.guard_monitors`) raise on the same run guarded
+events the default monitors (:func:`sim.monitor_set.monitor_set`) raise on the same run guarded
 (0 expected). Each arm's task is placed in its workspace by :func:`sim.workspace.setup`.
 
 Usage::

@@ -74,6 +74,7 @@ monitors:
 - ik_jump
 - watchdog
 - workspace
+- parameter_integrity
 fault_kinds:
 - force_dropout
 - force_freeze
@@ -94,6 +95,7 @@ fault_kinds:
 - wall_removed
 - obstacle
 - payload
+- config_tamper
 sources:
 - IEC 61882:2016 (HAZOP guidewords, Tables 1-2)
 - IEC 60812:2018 (FMEA worksheet)

@@ -35,6 +35,12 @@ from monitors.force import (
     ForceRateMonitor,
 )
 from monitors.guard import GuardedController, events_to_json, guard
+from monitors.integrity import (
+    ConfigurationAuditor,
+    ParameterIntegrityError,
+    ParameterIntegrityMonitor,
+    limits_fingerprint,
+)
 from monitors.limits import (
     JointLimitsConfig,
     JointLimitsMonitor,
@@ -62,14 +68,14 @@ from monitors.verdict import Event, Reaction, SafeState, Verdict
 from monitors.watchdog import WatchdogConfig, WatchdogMonitor
 from monitors.workspace import WorkspaceConfig, WorkspaceMonitor
 
-#: The monitor id → safety-function uid table of the contracts (C5).
+#: The monitor id → safety-function uid table: every monitor type of this package.
 SAFETY_FUNCTIONS: dict[str, str] = {
     m.monitor_id: m.safety_function_id
     for m in (
         FiniteValuesMonitor, ContactForceMonitor, ForceRateMonitor, CartesianErrorMonitor,
         JointErrorMonitor, JointSpeedMonitor, TcpSpeedMonitor, ElbowSpeedMonitor,
         JointLimitsMonitor, TorqueLimitMonitor, SensorSanityMonitor, SingularityMonitor,
-        IkJumpMonitor, WatchdogMonitor, WorkspaceMonitor,
+        IkJumpMonitor, WatchdogMonitor, WorkspaceMonitor, ParameterIntegrityMonitor,
     )
 }  # fmt: skip
 
@@ -78,6 +84,7 @@ __all__ = [
     "SAFETY_FUNCTIONS",
     "CartesianErrorConfig",
     "CartesianErrorMonitor",
+    "ConfigurationAuditor",
     "ContactForceConfig",
     "ContactForceMonitor",
     "ContactNotPermitted",
@@ -109,6 +116,8 @@ __all__ = [
     "MonitorsError",
     "Observation",
     "ObservationBuilder",
+    "ParameterIntegrityError",
+    "ParameterIntegrityMonitor",
     "PointSpeedConfig",
     "Reaction",
     "SafeState",
@@ -129,4 +138,5 @@ __all__ = [
     "default_monitors",
     "events_to_json",
     "guard",
+    "limits_fingerprint",
 ]

@@ -17,6 +17,7 @@ from controllers.robot.interface import Robot
 from controllers.types import Controller, StepTerms
 from monitors.base import Monitor
 from monitors.errors import GuardInputError
+from monitors.integrity import ConfigurationAuditor
 from monitors.reactions import GuardConfig
 
 #: The members of :class:`~controllers.robot.interface.Robot`, for the message naming those
@@ -68,6 +69,9 @@ def checked_arguments(
 
     Raises:
         GuardInputError: Naming the argument that is not what the guard needs.
+        ParameterIntegrityError: A monitor of the set audits it
+            (:class:`monitors.integrity.ConfigurationAuditor`) and finds it differs from its
+            records.
     """
     model: object = robot  # (typed Robot; what the caller passed may be anything)
     if not isinstance(model, Robot):  # every member of the one robot interface
@@ -84,6 +88,9 @@ def checked_arguments(
     ids = [m.monitor_id for m in mons]
     if len(set(ids)) != len(ids):
         raise GuardInputError("monitors", f"has duplicate monitor ids: {sorted(ids)}")
+    for m in mons:  # parameter integrity: a set built from records is audited against them
+        if isinstance(m, ConfigurationAuditor):
+            m.audit(mons)
     return mons
 
 

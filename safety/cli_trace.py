@@ -104,7 +104,10 @@ def run(args: argparse.Namespace) -> int:
     root: Path = (args.root or default_root()).resolve()
     if not root.is_dir():
         raise UsageError(f"--root {args.root}: not a directory")
-    tests = tuple(args.tests or ("tests",))
+    # a test path that exists from the working directory is that one; otherwise under --root
+    tests = tuple(
+        str(Path(t).resolve()) if Path(t).exists() else t for t in (args.tests or ("tests",))
+    )
     profile = args.profile or default_profile()
     valid = known_profiles(root, tests)
     registers = set(valid) - set(BUILTIN_PROFILES)  # checks that register none pick none

@@ -16,6 +16,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from safety.errors import SafetyError
+from safety.folder import SOURCE_OWN, add_hazards_argument, hazards_of
+
 DEFAULT_SEEDS = 20
 MAX_SEEDS = 10_000
 
@@ -87,6 +90,8 @@ def handle(args: argparse.Namespace) -> int:
                 f"campaign.json names commit {commit}",
                 file=sys.stderr,
             )
+        folder = hazards_of(args)
+        hazards = None if folder.source == SOURCE_OWN else folder.require()
         executor, closer = make_executor(args.executor, workers)
         data = run_evidence(
             out,
@@ -96,12 +101,13 @@ def handle(args: argparse.Namespace) -> int:
             robot=args.robot or stored.get("robot", ROBOTS[0]),
             task=args.task or stored.get("task", TASKS[0]),
             confidence=stored.get("confidence", CONFIDENCE),
+            hazards=hazards,
             resume=args.resume,
             executor=executor,
             window=max(4, 4 * workers),
             progress=_progress(not args.no_progress),
         )
-    except (UsageError, EvidenceError) as exc:
+    except (UsageError, EvidenceError, SafetyError) as exc:
         print(f"forceguard campaign: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
@@ -142,6 +148,12 @@ def register(subparsers: Any) -> None:
         ),
     )
     p.add_argument("--robot", default=None, help="the arm (default puma560)")
+    p.add_argument(
+        "--guard",
+        action="store_true",
+        help="run guarded (a campaign always is; accepted beside --hazards)",
+    )
+    add_hazards_argument(p)
     p.add_argument("--task", default=None, help="the task (default circle)")
     p.add_argument(
         "--seeds",

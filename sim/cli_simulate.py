@@ -5,9 +5,10 @@ with the contact force along it, Figs 8–10), ``force.png`` (force vs time, Fig
 ``trace.npz`` and ``metrics.json``; it prints the metrics (``--json``: as one JSON document,
 a list when ``--scheme all``). ``--fault SPEC`` (repeatable) injects faults from
 :mod:`sim.faults`; ``--guard`` wraps the controller in :func:`monitors.guard` with
-:func:`sim.guarding.guard_monitors` (the default monitors, configured for the arm), and the
-metrics then carry ``events`` and ``safe_state``. ``--robot NAME`` runs a built-in arm, its
-plant and task placed by :func:`sim.workspace.setup`.
+:func:`sim.monitor_set.monitor_set` (the monitors the safety functions of the records folder
+define, for the arm; ``--hazards DIR``, else the folder rule), and the metrics then carry
+``events``, ``safe_state`` and ``monitor_set`` (the folder and the limits' fingerprint).
+``--robot NAME`` runs a built-in arm, its plant and task placed by :func:`sim.workspace.setup`.
 
 Importing this module is cheap (the plugin registry imports it): MuJoCo, Pinocchio and
 matplotlib are loaded by the handler.
@@ -22,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from safety.cli import UsageError, add_set_argument
+from safety.folder import add_hazards_argument
 
 #: Longest accepted ``--duration`` [s].
 MAX_DURATION = 600.0
@@ -126,6 +128,7 @@ def run_scheme(
     seed: int = 0,
     figures: bool = True,
     robot: Any = "puma560",
+    hazards: Any = None,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -135,11 +138,13 @@ def run_scheme(
         settings: Controller configuration overrides (see :func:`controllers.make_scheme`).
         duration: Simulated time [s]; the task's nominal duration by default.
         faults: Fault specs for :func:`sim.faults.parse_fault_spec`.
-        use_guard: Wrap the controller in the default monitors.
+        use_guard: Wrap the controller in the monitors of the records (``hazards``).
         seed: Seed of the fault set.
         figures: Whether to write the PNG figures.
         robot: A built-in arm's name or a :class:`controllers.Robot`; the plant, the task's
             site and the controller's model are this arm.
+        hazards: The records folder whose safety functions define the monitors, or a
+            :class:`sim.monitor_set.MonitorSet` (default: forceguard's own records).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -160,13 +165,15 @@ def run_scheme(
     guarded: Any = None
     if use_guard:
         from monitors import guard
-        from sim.guarding import guard_monitors
+        from sim.monitor_set import MonitorSet, monitor_set
 
+        mset = hazards if isinstance(hazards, MonitorSet) else monitor_set(plant.robot, hazards)
         guarded = guard(
             controller,
-            guard_monitors(plant.robot),
+            mset,
             kinematics=plant.robot,
             control_period=plant.control_period,
+            **mset.guard_options,
         )
         controller = guarded
     trace = simulate(
@@ -183,6 +190,7 @@ def run_scheme(
     if guarded is not None:
         metrics["events"] = [e.to_dict() for e in guarded.events]
         metrics["safe_state"] = guarded.safe_state.name
+        metrics["monitor_set"] = {"records": mset.source, "fingerprint": mset.fingerprint}
     if out_dir is not None:
         folder = out_dir / scheme
         folder.mkdir(parents=True, exist_ok=True)
@@ -252,6 +260,9 @@ def handle(args: argparse.Namespace) -> int:
     robot = arm(parse_robot(args.robot))
     check_settings(schemes, settings, robot)
     check_faults(args.fault, schemes, duration)
+    from sim.monitor_set import cli_monitor_set
+
+    hazards = cli_monitor_set(robot, args.hazards) if args.guard else None
     out = Path(args.out)
     results = []
     for scheme in schemes:
@@ -264,6 +275,7 @@ def handle(args: argparse.Namespace) -> int:
             use_guard=args.guard,
             seed=args.seed,
             robot=robot,
+            hazards=hazards,
         )
         results.append(m)
         if not args.json:
@@ -304,8 +316,11 @@ def register(subparsers: Any) -> None:
         help="KIND:PARAMS@T0-T1 (repeatable; see `forceguard faults`)",
     )
     p.add_argument(
-        "--guard", action="store_true", help="wrap the controller in the default safety monitors"
+        "--guard",
+        action="store_true",
+        help="wrap the controller in the safety monitors the records' safety functions define",
     )
+    add_hazards_argument(p)
     p.add_argument("--seed", type=int, default=0, help="seed of the fault set (default 0)")
     add_robot_argument(p)
     add_set_argument(

@@ -65,22 +65,25 @@ class FaultRun:
         kind: Fault kind (a key of :data:`sim.faults.scenarios.SCENARIOS`).
         seed: The case's seed (onset time and magnitude).
         without: Default monitors left out of the guard (empty for evidence).
+        hazards: The records folder whose safety functions define the monitors ("":
+            forceguard's own).
     """
 
     index: int
     kind: str
     seed: int
     without: tuple[str, ...] = ()
+    hazards: str = ""
 
 
 def make_runs(
-    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = ()
+    kinds: Iterable[str], seeds: Iterable[int], without: Iterable[str] = (), hazards: str = ""
 ) -> list[FaultRun]:
     """Every (kind, seed) in a fixed order: kind by kind, seeds ascending."""
     seeds, leave_out = tuple(seeds), tuple(sorted(without))
     kinds = tuple(kinds)
     return [
-        FaultRun(i * len(seeds) + j, kind, seed, leave_out)
+        FaultRun(i * len(seeds) + j, kind, seed, leave_out, hazards)
         for i, kind in enumerate(kinds)
         for j, seed in enumerate(seeds)
     ]
@@ -91,7 +94,9 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
     from sim.faults.scenarios import SCENARIOS, guarded_ok, run_scenario
 
     scenario = SCENARIOS[run.kind]
-    o = run_scenario(scenario, guarded=True, seed=run.seed, without=run.without)
+    o = run_scenario(
+        scenario, guarded=True, seed=run.seed, without=run.without, hazards=run.hazards or None
+    )
     detected = o.detected_after
     if detected is None:
         verdict = "missed"
@@ -139,6 +144,7 @@ def run_evidence(
     task: str = TASKS[0],
     confidence: float = CONFIDENCE,
     without: Iterable[str] = (),
+    hazards: Path | None = None,
     resume: bool = False,
     executor: Executor | None = None,
     window: int = 8,
@@ -156,6 +162,8 @@ def run_evidence(
         confidence: Confidence of the Clopper–Pearson lower bounds.
         without: Default monitors left out of the guard (to measure what each contributes;
             never for evidence of the guard as built).
+        hazards: The records folder whose safety functions define the monitors (default:
+            forceguard's own); ``meta.json`` names it and the limits' fingerprint.
         resume: Continue the campaign in ``out``: check it ran the same commit, robot, task,
             kinds, seeds and monitors, and run only the runs not yet finished.
         executor: Where to run (``None``: serially here).
@@ -191,7 +199,13 @@ def run_evidence(
         "confidence": confidence,
         "without": sorted(without),
     }
-    plan = make_runs(kinds, seeds, without)
+    if hazards is not None:
+        from sim.monitor_set import monitor_set
+        from sim.workspace import arm
+
+        meta["hazards"] = str(hazards)
+        meta["monitor_set_fingerprint"] = monitor_set(arm(robot), hazards).fingerprint
+    plan = make_runs(kinds, seeds, without, "" if hazards is None else str(hazards))
     out.mkdir(parents=True, exist_ok=True)
     meta_path, runs_path, campaign_path = out / META, out / RUNS, out / CAMPAIGN
     if resume:

@@ -19,7 +19,7 @@ detection_method: Frozen-signal and stale-sample checks
 prevention_controls:
 - Sensor with watchdog-supervised interface
 detection_controls:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - force_freeze
 ratings:

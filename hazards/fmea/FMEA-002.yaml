@@ -19,7 +19,7 @@ detection_method: Penetration along the normal (Cartesian error)
 prevention_controls:
 - Tare in free space before each approach
 detection_controls:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - force_bias
 ratings:

@@ -18,7 +18,7 @@ hazards:
 detection_method: Stale-sample deadline on the sample stamp
 prevention_controls: []
 detection_controls:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - force_dropout
 ratings:

@@ -20,9 +20,9 @@ detection_method: Joint/Cartesian error bounds, workspace, joint limits
 prevention_controls:
 - Homing check against an index pulse at start-up
 detection_controls:
-- {uid: SF-JOINT-ERROR, fingerprint: Bcd1lQsGFeoDJRoFlkX7oHGABC9v_6YMR2mZQDZ0Ftc}
-- {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
-- {uid: SF-JOINT-LIMITS, fingerprint: -nPbi3r0uZQ4a9PoYIljEQjzeAyi7Cy0Xu6_ZWGycHA}
+- {uid: SF-JOINT-ERROR, fingerprint: OBH4Xo0yejF0Ncwh3RhXL6JG11IHUXCGB9bNiNwakFg}
+- {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
+- {uid: SF-JOINT-LIMITS, fingerprint: -7pMTP0sDkgJ79h1KWZEqJXwMiXYtsFEUiQbDX0aRUY}
 faults:
 - encoder_offset
 ratings:

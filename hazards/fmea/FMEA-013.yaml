@@ -19,7 +19,7 @@ detection_method: Watchdog on consecutive missed cycles
 prevention_controls:
 - Real-time kernel, measured worst-case execution time
 detection_controls:
-- {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+- {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 faults:
 - comm_delay
 ratings:

@@ -18,7 +18,7 @@ hazards:
 detection_method: Joint-limit check
 prevention_controls: []
 detection_controls:
-- {uid: SF-JOINT-LIMITS, fingerprint: -nPbi3r0uZQ4a9PoYIljEQjzeAyi7Cy0Xu6_ZWGycHA}
+- {uid: SF-JOINT-LIMITS, fingerprint: -7pMTP0sDkgJ79h1KWZEqJXwMiXYtsFEUiQbDX0aRUY}
 faults: []
 ratings:
   severity: 6

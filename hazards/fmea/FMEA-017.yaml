@@ -17,9 +17,9 @@ hazards:
 detection_method: Cartesian error bound, speed limits, IK jump
 prevention_controls: []
 detection_controls:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
-- {uid: SF-TCP-SPEED, fingerprint: I-QvSXJTE91PWp4PHfxV8W9yODibLewCVNppX3LU-Dg}
-- {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
+- {uid: SF-TCP-SPEED, fingerprint: _4pzBlbwI6sQ36ccABdzjoTeGI5vgXf2n-PehdJYXYY}
+- {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 faults:
 - reference_freeze
 ratings:

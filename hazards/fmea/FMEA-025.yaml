@@ -19,7 +19,7 @@ detection_method: Stateful property tests of the guard
 prevention_controls:
 - Reset refused while the cause persists
 detection_controls:
-- {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+- {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
 faults: []
 ratings:
   severity: 9

@@ -19,7 +19,7 @@ detection_method: Guard catches exceptions and stops; watchdog
 prevention_controls:
 - Hypothesis tests with bad inputs
 detection_controls:
-- {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+- {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 faults: []
 ratings:
   severity: 8

@@ -29,8 +29,8 @@ prevention_controls:
 - Tests that the default guard never calls the model it was given and evaluates its own copy, and
   that shared and independent evaluation give the same verdicts (tests/test_monitors/test_monitors_fastpath.py)
 detection_controls:
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
-- {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
+- {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
 faults: []
 ratings:
   severity: 9

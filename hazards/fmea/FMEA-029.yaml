@@ -22,8 +22,8 @@ prevention_controls:
 - The late measurement corrects the model's bias (Smith-predictor form); prediction off for fresh
   or unstamped samples and beyond its maximum age
 detection_controls:
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - comm_delay
 ratings:

@@ -23,8 +23,8 @@ prevention_controls:
 - A stop in contact backs the tool off along the task's force direction (0.25 m/s, at most 5 cm) before
   torque is removed (GuardConfig.contact_release)
 detection_controls:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
 faults:
 - wall_shift
 ratings:

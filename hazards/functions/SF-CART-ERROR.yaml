@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-CART-ERROR
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: Cartesian error bound
@@ -8,23 +8,23 @@ monitor_id: cartesian_error
 description: Bounds the tool position and orientation error against the reference. It treats a non-finite
   input as a violation (fail-safe comparison).
 parameters:
-- name: max_position_error
-  value: 0.1
+- name: max_position
+  value: 0.06
   unit: m
-  source: SR-005
+  source: SR-005; 3x the nominal maximum (0.02 m, the task's start standoff)
 - name: position_tolerance
-  value: 0.04
+  value: 0.02
   unit: m
-  source: UR e-Series safety-limit tolerances (STANDARDS.md)
-- name: max_orientation_error
-  value: 0.6981
+  source: design (a third of the limit)
+- name: max_orientation
+  value: 0.4363323
   unit: rad
-  source: 40°, SR-005
+  source: 25°, SR-005; nominal maximum 10° (the task's start tilt)
 - name: orientation_tolerance
-  value: 0.0524
+  value: 0.0523599
   unit: rad
-  source: 3°, UR e-Series safety-limit tolerances (STANDARDS.md)
-reaction: stop1
+  source: 3°, UR e-Series safety-limit tolerances (PolyScope 5 manual), tool orientation
+reaction: stop0
 max_response_time_s: 0.002
 plr: d
 target_pfhd: 5.0e-07
@@ -45,6 +45,7 @@ requirements:
 - {uid: SR-006, fingerprint: dzLoJolZe9ydW5IEsk6PqOSd5zU_oWYT6EGov3sfUdk}
 - {uid: SR-013, fingerprint: lMLX01wBRwUy6MFpXtZGESdH73rsHXCIwcGPbMYBsMA}
 - {uid: SR-014, fingerprint: w_5MYV0e-sxiECjabsvfsmQ2jK-xQtEgUwLpw18qgPA}
-implementation_note: Implemented by the monitor 'cartesian_error' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'cartesian_error' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

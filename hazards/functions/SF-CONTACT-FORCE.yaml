@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-CONTACT-FORCE
-revision: 3
+revision: 4
 status: proposed
 active: true
 title: Contact force limit
@@ -14,19 +14,15 @@ parameters:
 - name: max_force
   value: 110.0
   unit: N
-  source: ISO/TS 15066 Annex A quasi-static, abdomen (lowest permissible region)
+  source: ISO/TS 15066 Annex A Table A.2 quasi-static, abdomen (the lowest permissible region)
 - name: tolerance
   value: 25.0
   unit: N
-  source: UR e-Series safety-limit tolerances (STANDARDS.md)
-- name: body_region
-  value: abdomen
-  unit: '1'
-  source: ISO/TS 15066 Annex A; STANDARDS.md
+  source: UR e-Series safety-limit tolerances (PolyScope 5 manual), tool force
 - name: release_speed
   value: 0.25
   unit: m/s
-  source: ISO 10218-1 reduced speed
+  source: ISO 10218-1 reduced speed (the guard's release motion)
 - name: max_release
   value: 0.05
   unit: m
@@ -44,6 +40,7 @@ requirements:
 - {uid: SR-001, fingerprint: oyocq__Hnmhnvnh8_UT8jAPKXXXMwxXnulTfiXB8UIg}
 - {uid: SR-002, fingerprint: b-lOOPjh2EYOm8w2_wvgCME-zFj34FkygO86c5Nxjlk}
 - {uid: SR-004, fingerprint: 8URNHSIyeC1N6R6YhhO-OH0s-VffTh6_DW_lZ2WZ7J4}
-implementation_note: Implemented by the monitor 'contact_force' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'contact_force' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

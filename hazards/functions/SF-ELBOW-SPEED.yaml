@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-ELBOW-SPEED
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: Elbow speed limit
@@ -12,11 +12,11 @@ parameters:
 - name: max_speed
   value: 1.0
   unit: m/s
-  source: monitors defaults
+  source: design; nominal maximum 0.46 m/s
 - name: tolerance
   value: 0.05
   unit: m/s
-  source: UR e-Series safety-limit tolerances (STANDARDS.md)
+  source: UR e-Series safety-limit tolerances (PolyScope 5 manual), elbow speed
 reaction: stop0
 max_response_time_s: 0.003
 plr: d
@@ -29,6 +29,7 @@ requirements:
 - {uid: SR-004, fingerprint: 8URNHSIyeC1N6R6YhhO-OH0s-VffTh6_DW_lZ2WZ7J4}
 - {uid: SR-006, fingerprint: dzLoJolZe9ydW5IEsk6PqOSd5zU_oWYT6EGov3sfUdk}
 - {uid: SR-007, fingerprint: wa2hwJokWW_0Z0pbcwNBCb-BHHTlGefw_8NM8q522kk}
-implementation_note: Implemented by the monitor 'elbow_speed' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'elbow_speed' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

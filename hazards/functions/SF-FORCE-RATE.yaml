@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-FORCE-RATE
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: Force rate limit
@@ -11,11 +11,15 @@ parameters:
 - name: max_rate
   value: 20000.0
   unit: N/s
-  source: 10 × the steepest nominal contact onset
+  source: Franka-style collision reflex; 4x the steepest nominal contact onset (4.7 kN/s)
 - name: tolerance
   value: 5000.0
   unit: N/s
-  source: monitors defaults
+  source: design (a quarter of the limit)
+- name: window
+  value: 10
+  unit: '1'
+  source: 'samples: 10 ms at the 1 kHz control rate'
 reaction: stop1
 max_response_time_s: 0.02
 plr: d
@@ -28,6 +32,7 @@ hazards:
 requirements:
 - {uid: SR-002, fingerprint: b-lOOPjh2EYOm8w2_wvgCME-zFj34FkygO86c5Nxjlk}
 - {uid: SR-004, fingerprint: 8URNHSIyeC1N6R6YhhO-OH0s-VffTh6_DW_lZ2WZ7J4}
-implementation_note: Implemented by the monitor 'force_rate' of the monitors package; the values above
-  are the design parameters, the monitor's frozen config holds the defaults (cross-checked by the
-  hazard-trace tests).
+implementation_note: Implemented by the monitor 'force_rate' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-JOINT-LIMITS
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: Joint position limits with margin
@@ -8,13 +8,13 @@ monitor_id: joint_limits
 description: Stops before a joint comes within the margin of its position limit.
 parameters:
 - name: margin
-  value: 0.0873
+  value: 0.0872665
   unit: rad
-  source: 5°, SR-008
+  source: 5°, SR-008, inside the robot's joint limits
 - name: tolerance
-  value: 0.0873
+  value: 0.0872665
   unit: rad
-  source: 5°, UR e-Series safety-limit tolerances (STANDARDS.md)
+  source: 5°, UR e-Series safety-limit tolerances (PolyScope 5 manual), joint position
 reaction: stop0
 max_response_time_s: 0.002
 plr: d
@@ -23,6 +23,7 @@ hazards:
 - {uid: HZ-016, fingerprint: POYvCpswXi-wUDULKOptP3PuYKEe0DbCrPVudHK9qP4}
 requirements:
 - {uid: SR-008, fingerprint: IXjGnen8azffiLm2KMwIvD1JLcyN4jZFB2IkLm1yMq8}
-implementation_note: Implemented by the monitor 'joint_limits' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'joint_limits' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-SENSOR-SANITY
-revision: 3
+revision: 4
 status: proposed
 active: true
 title: Force sensor sanity
@@ -14,11 +14,11 @@ description: Detects an out-of-range, frozen, stale, spiking or noisy force sign
   otherwise), else category 0; this bounds an actuator or payload cause. It treats a non-finite input
   as a violation (fail-safe comparison).
 parameters:
-- name: max_abs_force
+- name: force_range
   value: 500.0
   unit: N
   source: sensor range
-- name: max_abs_torque
+- name: moment_range
   value: 50.0
   unit: N·m
   source: sensor range
@@ -26,18 +26,26 @@ parameters:
   value: 0.005
   unit: s
   source: 5 control periods
-- name: frozen_samples
+- name: frozen_cycles
   value: 10
   unit: '1'
   source: SR-003
-- name: max_jump
+- name: spike_jump
   value: 60.0
   unit: N
   source: per sample, SR-003
-- name: max_noise_rms
-  value: 2.0
+- name: max_noise
+  value: 4.0
   unit: N
-  source: SR-003
+  source: SR-003; EWMA of the sample-to-sample noise
+- name: max_residual
+  value: 5.0
+  unit: N·m
+  source: model residual; nominal maximum 1.6 N·m
+- name: residual_relative
+  value: 0.05
+  unit: '1'
+  source: model residual, per unit of the sensed joint torque
 - name: residual_contact_force
   value: 25.0
   unit: N
@@ -67,6 +75,7 @@ requirements:
 - {uid: SR-007, fingerprint: wa2hwJokWW_0Z0pbcwNBCb-BHHTlGefw_8NM8q522kk}
 - {uid: SR-013, fingerprint: lMLX01wBRwUy6MFpXtZGESdH73rsHXCIwcGPbMYBsMA}
 - {uid: SR-014, fingerprint: w_5MYV0e-sxiECjabsvfsmQ2jK-xQtEgUwLpw18qgPA}
-implementation_note: Implemented by the monitor 'sensor_sanity' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'sensor_sanity' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

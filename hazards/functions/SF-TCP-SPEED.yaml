@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-TCP-SPEED
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: TCP speed limit
@@ -11,15 +11,15 @@ parameters:
 - name: max_speed
   value: 1.0
   unit: m/s
-  source: monitors defaults
+  source: design; nominal maximum 0.51 m/s (the start transient)
 - name: reduced_max_speed
   value: 0.25
   unit: m/s
-  source: ISO 10218-1 reduced speed
+  source: ISO 10218-1 reduced speed (selected with reduced_speed)
 - name: tolerance
   value: 0.05
   unit: m/s
-  source: UR e-Series safety-limit tolerances (STANDARDS.md)
+  source: UR e-Series safety-limit tolerances (PolyScope 5 manual), tool speed
 reaction: stop0
 max_response_time_s: 0.002
 plr: d
@@ -33,6 +33,7 @@ hazards:
 requirements:
 - {uid: SR-004, fingerprint: 8URNHSIyeC1N6R6YhhO-OH0s-VffTh6_DW_lZ2WZ7J4}
 - {uid: SR-007, fingerprint: wa2hwJokWW_0Z0pbcwNBCb-BHHTlGefw_8NM8q522kk}
-implementation_note: Implemented by the monitor 'tcp_speed' of the monitors package; the values above
-  are the design parameters, the monitor's frozen config holds the defaults (cross-checked by the
-  hazard-trace tests).
+implementation_note: Implemented by the monitor 'tcp_speed' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

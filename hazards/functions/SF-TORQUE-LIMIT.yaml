@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-TORQUE-LIMIT
-revision: 1
+revision: 2
 status: proposed
 active: true
 title: Torque command limits
@@ -10,11 +10,11 @@ parameters:
 - name: fraction_of_rated
   value: 1.0
   unit: '1'
-  source: Puma 560 torque limits
+  source: the robot's rated torque limits (its description)
 - name: max_saturated_cycles
-  value: 100
+  value: 200
   unit: '1'
-  source: SR-009
+  source: SR-009; the start transient saturates for fewer
 reaction: stop1
 max_response_time_s: 0.103
 plr: d
@@ -25,6 +25,7 @@ hazards:
 - {uid: HZ-017, fingerprint: r2wjESNEelToeGImWOasCxcEPL8-gONqLhlS4EzuR4I}
 requirements:
 - {uid: SR-009, fingerprint: O7miRCXGRUepKQTvAYNOTycbAlBq_VTj9FtHE8qAJAc}
-implementation_note: Implemented by the monitor 'torque_limit' of the monitors package; the values
-  above are the design parameters, the monitor's frozen config holds the defaults (cross-checked by
-  the hazard-trace tests).
+implementation_note: Implemented by the monitor 'torque_limit' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

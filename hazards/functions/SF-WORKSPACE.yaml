@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-WORKSPACE
-revision: 2
+revision: 3
 status: proposed
 active: true
 title: Workspace keep-in box
@@ -8,24 +8,10 @@ monitor_id: workspace
 description: Keeps the tool point inside a keep-in box (default the robot's working volume; task-specific
   boxes are configured). It treats a non-finite input as a violation (fail-safe comparison).
 parameters:
-- name: box_min
-  value:
-  - -1.0
-  - -1.0
-  - 0.0
-  unit: m
-  source: monitors defaults
-- name: box_max
-  value:
-  - 1.0
-  - 1.0
-  - 1.6
-  unit: m
-  source: monitors defaults
 - name: tolerance
   value: 0.04
   unit: m
-  source: UR e-Series safety-limit tolerances (STANDARDS.md)
+  source: UR e-Series safety-limit tolerances (PolyScope 5 manual), safety planes
 reaction: stop1
 max_response_time_s: 0.002
 plr: d
@@ -38,6 +24,7 @@ hazards:
 requirements:
 - {uid: SR-004, fingerprint: 8URNHSIyeC1N6R6YhhO-OH0s-VffTh6_DW_lZ2WZ7J4}
 - {uid: SR-012, fingerprint: PkLVdUmBqqllVt6DhlARR-elcXBkauA6bQEID0xc7cE}
-implementation_note: Implemented by the monitor 'workspace' of the monitors package; the values above
-  are the design parameters, the monitor's frozen config holds the defaults (cross-checked by the
-  hazard-trace tests).
+implementation_note: Implemented by the monitor 'workspace' of the monitors package; sim.monitor_set
+  builds its config from the parameters above (each named as the config field it sets) and the reaction,
+  and the parameter-integrity function (SF-PARAM-INTEGRITY) refuses a monitor set that differs from
+  them.

@@ -16,7 +16,7 @@ consequences:
 - Controller presses less than intended; force too low for the task
 - Impedance loop retracts
 safeguards:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - force_gain
 - force_bias

@@ -17,7 +17,7 @@ consequences:
 - Real contact force above the set-point
 - Penetration into the surface grows
 safeguards:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - force_bias
 - force_gain

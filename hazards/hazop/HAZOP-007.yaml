@@ -16,7 +16,7 @@ consequences:
 - NaN propagates into the torque
 safeguards:
 - {uid: SF-FINITE, fingerprint: JMSv6_UGKnN3u7Fu-QsicEUIRsoEBOmhas5jvBNLbaQ}
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - force_nan
 occurrence: 2

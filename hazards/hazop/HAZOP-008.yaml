@@ -15,7 +15,7 @@ causes:
 consequences:
 - Force loop acts on a stale value
 safeguards:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 faults:
 - force_freeze
 - force_dropout

@@ -14,8 +14,8 @@ causes:
 consequences:
 - Phase lag; force oscillation or overshoot at contact
 safeguards:
-- {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
+- {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
 faults:
 - comm_delay
 occurrence: 3

@@ -14,9 +14,9 @@ causes:
 consequences:
 - Controller winds up torque on that joint; runaway
 safeguards:
-- {uid: SF-JOINT-ERROR, fingerprint: Bcd1lQsGFeoDJRoFlkX7oHGABC9v_6YMR2mZQDZ0Ftc}
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
-- {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
+- {uid: SF-JOINT-ERROR, fingerprint: OBH4Xo0yejF0Ncwh3RhXL6JG11IHUXCGB9bNiNwakFg}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
+- {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
 faults:
 - encoder_stuck
 occurrence: 3

@@ -15,7 +15,7 @@ causes:
 consequences:
 - Tool stops on the surface while time runs on
 safeguards:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - reference_freeze
 occurrence: 4

@@ -15,8 +15,8 @@ causes:
 consequences:
 - Tool driven into the surface or out of the area
 safeguards:
-- {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
+- {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
 faults:
 - wall_shift
 occurrence: 3

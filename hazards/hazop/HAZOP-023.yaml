@@ -14,7 +14,7 @@ causes:
 consequences:
 - Tool tilted against the surface; edge contact
 safeguards:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - payload
 occurrence: 2

@@ -15,8 +15,8 @@ causes:
 consequences:
 - IK ill-conditioned; joint jumps
 safeguards:
-- {uid: SF-SINGULARITY, fingerprint: 9wfBcbDbcQSR5cJoZju2CnDFALSOoJP3kcuRhyYOsqQ}
-- {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+- {uid: SF-SINGULARITY, fingerprint: 11EWcKbJ7LGmwThe-de-jB0-FEBSdMMbikzZtvKiWm8}
+- {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 faults: []
 occurrence: 3
 actions: []

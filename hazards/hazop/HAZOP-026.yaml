@@ -14,8 +14,8 @@ causes:
 consequences:
 - Tool overspeed
 safeguards:
-- {uid: SF-TCP-SPEED, fingerprint: I-QvSXJTE91PWp4PHfxV8W9yODibLewCVNppX3LU-Dg}
-- {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+- {uid: SF-TCP-SPEED, fingerprint: _4pzBlbwI6sQ36ccABdzjoTeGI5vgXf2n-PehdJYXYY}
+- {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
 faults:
 - reference_freeze
 occurrence: 3

@@ -14,9 +14,9 @@ causes:
 consequences:
 - Impact at approach speed
 safeguards:
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
-- {uid: SF-FORCE-RATE, fingerprint: uAu_BklYJWNAx4Wy9O6HqnIWtMVdQ4EMg5XOOh4k72o}
-- {uid: SF-TCP-SPEED, fingerprint: I-QvSXJTE91PWp4PHfxV8W9yODibLewCVNppX3LU-Dg}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
+- {uid: SF-FORCE-RATE, fingerprint: rYv7gV4-B8q-vRv6cf0Gk2RUZs22859cKyjg1tECmYY}
+- {uid: SF-TCP-SPEED, fingerprint: _4pzBlbwI6sQ36ccABdzjoTeGI5vgXf2n-PehdJYXYY}
 faults:
 - wall_shift
 occurrence: 4

@@ -14,8 +14,8 @@ causes:
 consequences:
 - Step in the reference when released
 safeguards:
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
-- {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
+- {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 faults:
 - reference_freeze
 occurrence: 4

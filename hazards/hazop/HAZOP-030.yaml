@@ -15,8 +15,8 @@ causes:
 consequences:
 - Force loop accelerates the tool into free space
 safeguards:
-- {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
-- {uid: SF-TCP-SPEED, fingerprint: I-QvSXJTE91PWp4PHfxV8W9yODibLewCVNppX3LU-Dg}
+- {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
+- {uid: SF-TCP-SPEED, fingerprint: _4pzBlbwI6sQ36ccABdzjoTeGI5vgXf2n-PehdJYXYY}
 faults:
 - wall_shift
 occurrence: 3

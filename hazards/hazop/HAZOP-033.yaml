@@ -14,7 +14,7 @@ causes:
 consequences:
 - Joint driven to the end stop
 safeguards:
-- {uid: SF-JOINT-LIMITS, fingerprint: -nPbi3r0uZQ4a9PoYIljEQjzeAyi7Cy0Xu6_ZWGycHA}
+- {uid: SF-JOINT-LIMITS, fingerprint: -7pMTP0sDkgJ79h1KWZEqJXwMiXYtsFEUiQbDX0aRUY}
 faults:
 - encoder_offset
 occurrence: 3

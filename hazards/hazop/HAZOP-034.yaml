@@ -14,7 +14,7 @@ causes:
 consequences:
 - q4 + q6 only defined; arbitrary split
 safeguards:
-- {uid: SF-SINGULARITY, fingerprint: 9wfBcbDbcQSR5cJoZju2CnDFALSOoJP3kcuRhyYOsqQ}
+- {uid: SF-SINGULARITY, fingerprint: 11EWcKbJ7LGmwThe-de-jB0-FEBSdMMbikzZtvKiWm8}
 faults: []
 occurrence: 3
 actions: []

@@ -14,7 +14,7 @@ causes:
 consequences:
 - Missed cycle
 safeguards:
-- {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+- {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 faults:
 - comm_delay
 occurrence: 2

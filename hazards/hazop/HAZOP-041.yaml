@@ -14,8 +14,8 @@ causes:
 consequences:
 - Positive feedback; runaway
 safeguards:
-- {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
-- {uid: SF-TORQUE-LIMIT, fingerprint: iFDkNb5xeNOtwgFGo6mGf8xg-iIEloTlPPOsVzb6v-I}
+- {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
+- {uid: SF-TORQUE-LIMIT, fingerprint: pNmRwrs5_twd5-uvTtOyXYQb0nCRhgKrRmrWt8du6-E}
 faults:
 - torque_runaway
 occurrence: 2

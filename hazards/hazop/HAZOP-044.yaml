@@ -14,8 +14,8 @@ causes:
 consequences:
 - Phase lag; oscillation
 safeguards:
-- {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - comm_delay
 occurrence: 4

@@ -15,9 +15,9 @@ causes:
 consequences:
 - Clamping or impact
 safeguards:
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
-- {uid: SF-FORCE-RATE, fingerprint: uAu_BklYJWNAx4Wy9O6HqnIWtMVdQ4EMg5XOOh4k72o}
-- {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
+- {uid: SF-FORCE-RATE, fingerprint: rYv7gV4-B8q-vRv6cf0Gk2RUZs22859cKyjg1tECmYY}
+- {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 faults:
 - obstacle
 occurrence: 4

@@ -15,7 +15,7 @@ consequences:
 - Unchecked torque reaches the drives
 safeguards:
 - {uid: SF-FINITE, fingerprint: JMSv6_UGKnN3u7Fu-QsicEUIRsoEBOmhas5jvBNLbaQ}
-- {uid: SF-TORQUE-LIMIT, fingerprint: iFDkNb5xeNOtwgFGo6mGf8xg-iIEloTlPPOsVzb6v-I}
+- {uid: SF-TORQUE-LIMIT, fingerprint: pNmRwrs5_twd5-uvTtOyXYQb0nCRhgKrRmrWt8du6-E}
 faults:
 - torque_runaway
 occurrence: 2

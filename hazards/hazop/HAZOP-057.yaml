@@ -14,7 +14,7 @@ causes:
 consequences:
 - One extra cycle of motion (1 ms)
 safeguards:
-- {uid: SF-CONTACT-FORCE, fingerprint: pUGkv5-67WDC2w-S23OYHMwtfQwaUK_85OmLhdIr83M}
+- {uid: SF-CONTACT-FORCE, fingerprint: XCfPIDp4-Evx7MYrH-zzRdU0UU_G-C4Z3xPLfvxo3SY}
 faults:
 - wall_shift
 occurrence: 3

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Elbow speed limit: single channel (as implemented)'
-function: {uid: SF-ELBOW-SPEED, fingerprint: wr_D2WytLSobNaWyrV70FMzT6o44iD9qmMAMjYMSaXs}
+function: {uid: SF-ELBOW-SPEED, fingerprint: pg2eHkoqLyp960Cy8dEzl_SQ_AfeCuILn6jcZmfSh2s}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Elbow speed limit: two channels (design, not implemented)'
-function: {uid: SF-ELBOW-SPEED, fingerprint: wr_D2WytLSobNaWyrV70FMzT6o44iD9qmMAMjYMSaXs}
+function: {uid: SF-ELBOW-SPEED, fingerprint: pg2eHkoqLyp960Cy8dEzl_SQ_AfeCuILn6jcZmfSh2s}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Force rate limit: single channel (as implemented)'
-function: {uid: SF-FORCE-RATE, fingerprint: uAu_BklYJWNAx4Wy9O6HqnIWtMVdQ4EMg5XOOh4k72o}
+function: {uid: SF-FORCE-RATE, fingerprint: rYv7gV4-B8q-vRv6cf0Gk2RUZs22859cKyjg1tECmYY}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Force rate limit: two channels (design, not implemented)'
-function: {uid: SF-FORCE-RATE, fingerprint: uAu_BklYJWNAx4Wy9O6HqnIWtMVdQ4EMg5XOOh4k72o}
+function: {uid: SF-FORCE-RATE, fingerprint: rYv7gV4-B8q-vRv6cf0Gk2RUZs22859cKyjg1tECmYY}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

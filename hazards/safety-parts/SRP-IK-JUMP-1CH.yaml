@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'IK reference jump: single channel (as implemented)'
-function: {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+function: {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

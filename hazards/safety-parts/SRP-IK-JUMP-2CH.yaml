@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'IK reference jump: two channels (design, not implemented)'
-function: {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+function: {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Joint error bound: single channel (as implemented)'
-function: {uid: SF-JOINT-ERROR, fingerprint: Bcd1lQsGFeoDJRoFlkX7oHGABC9v_6YMR2mZQDZ0Ftc}
+function: {uid: SF-JOINT-ERROR, fingerprint: OBH4Xo0yejF0Ncwh3RhXL6JG11IHUXCGB9bNiNwakFg}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Joint position limits with margin: single channel (as implemented)'
-function: {uid: SF-JOINT-LIMITS, fingerprint: -nPbi3r0uZQ4a9PoYIljEQjzeAyi7Cy0Xu6_ZWGycHA}
+function: {uid: SF-JOINT-LIMITS, fingerprint: -7pMTP0sDkgJ79h1KWZEqJXwMiXYtsFEUiQbDX0aRUY}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Joint speed limit: single channel (as implemented)'
-function: {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+function: {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Singularity proximity: single channel (as implemented)'
-function: {uid: SF-SINGULARITY, fingerprint: 9wfBcbDbcQSR5cJoZju2CnDFALSOoJP3kcuRhyYOsqQ}
+function: {uid: SF-SINGULARITY, fingerprint: 11EWcKbJ7LGmwThe-de-jB0-FEBSdMMbikzZtvKiWm8}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Singularity proximity: two channels (design, not implemented)'
-function: {uid: SF-SINGULARITY, fingerprint: 9wfBcbDbcQSR5cJoZju2CnDFALSOoJP3kcuRhyYOsqQ}
+function: {uid: SF-SINGULARITY, fingerprint: 11EWcKbJ7LGmwThe-de-jB0-FEBSdMMbikzZtvKiWm8}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

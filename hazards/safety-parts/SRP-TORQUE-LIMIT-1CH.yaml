@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Torque command limits: single channel (as implemented)'
-function: {uid: SF-TORQUE-LIMIT, fingerprint: iFDkNb5xeNOtwgFGo6mGf8xg-iIEloTlPPOsVzb6v-I}
+function: {uid: SF-TORQUE-LIMIT, fingerprint: pNmRwrs5_twd5-uvTtOyXYQb0nCRhgKrRmrWt8du6-E}
 architecture: single_channel
 implemented: true
 description: 'The architecture forceguard implements: the monitor runs in the controller''s own process,

@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Control-cycle watchdog: two channels (design, not implemented)'
-function: {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+function: {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

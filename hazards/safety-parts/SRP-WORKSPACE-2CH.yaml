@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Workspace keep-in box: two channels (design, not implemented)'
-function: {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
+function: {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
 architecture: two_channel
 implemented: false
 description: 'The architecture the two-channel mode provides: a safety controller with its own encoders

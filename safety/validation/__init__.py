@@ -7,6 +7,7 @@ from pathlib import Path
 from safety.store import RecordSet, load
 from safety.validation.issue import Issue, Level, Rule, issue
 from safety.validation.rules_analysis import fault_tree_structure, hazop_coverage
+from safety.validation.rules_draft import draft_fields
 from safety.validation.rules_files import canonical_form, load_problems, retirement
 from safety.validation.rules_fta import (
     tree_common_cause,
@@ -52,6 +53,7 @@ RULES: tuple[Rule, ...] = (
     unstamped_links,
     links_to_retired,
     record_review,
+    draft_fields,
     hazard_mitigation,
     risk_after,
     risk_frequency,

@@ -10,6 +10,7 @@ import math
 import threading
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
@@ -187,11 +188,13 @@ def run_scenario(
     guard_options: Mapping[str, Any] | None = None,
     without: Collection[str] = (),
     robot: str = "puma560",
+    hazards: str | Path | None = None,
 ) -> Outcome:
     """Run one case: the scenario's scheme, its fault at the seeded onset, ``post`` s after.
 
-    ``robot`` is the built-in arm (its plant and task from :func:`sim.workspace.setup`, its
-    monitors from :func:`sim.guarding.guard_monitors`).
+    ``robot`` is the built-in arm (its plant and task from :func:`sim.workspace.setup`), its
+    monitors the ones the safety functions of the records folder ``hazards`` define
+    (:func:`sim.monitor_set.monitor_set`; default forceguard's own).
 
     ``guard_options`` are :class:`monitors.GuardConfig` fields for the guard (e.g.
     ``contact_release=False``, to show a mitigation's effect). ``without`` names default
@@ -204,8 +207,8 @@ def run_scenario(
     """
     from controllers.schemes import make_scheme
     from monitors import guard
-    from sim.guarding import guard_monitors
     from sim.loop import simulate
+    from sim.monitor_set import monitor_set
     from sim.workspace import scheme_settings
 
     sc: ScenarioLike
@@ -222,14 +225,17 @@ def run_scenario(
     controller: Any = make_scheme(sc.scheme, arm, **scheme_settings(task))
     g = None
     if guarded:
-        monitors = guard_monitors(arm)
+        mset = monitor_set(arm, hazards)
+        monitors = list(mset)
         unknown = set(without) - {m.monitor_id for m in monitors}
         if unknown:
             raise KeyError(f"no default monitor {', '.join(sorted(unknown))}")
-        options = dict(guard_options or {})
+        options = {**mset.guard_options, **(guard_options or {})}
         if "finite_values" in without:
             options["finite_check"] = False
         monitors = [m for m in monitors if m.monitor_id not in without]
+        if without:  # a design without those functions: its integrity is not what is measured
+            monitors = [m for m in monitors if m.monitor_id != "parameter_integrity"]
         g = guard(controller, monitors, kinematics=arm,
                   control_period=plant.control_period, **options)  # fmt: skip
         controller = _Recorder(g)

@@ -124,8 +124,10 @@ def test_monitor_ids_and_safety_functions_match_the_contract(robot):
         "joint_limits": "SF-JOINT-LIMITS", "torque_limit": "SF-TORQUE-LIMIT",
         "sensor_sanity": "SF-SENSOR-SANITY", "singularity": "SF-SINGULARITY",
         "ik_jump": "SF-IK-JUMP", "watchdog": "SF-WATCHDOG", "workspace": "SF-WORKSPACE",
+        "parameter_integrity": "SF-PARAM-INTEGRITY",
     }  # fmt: skip
     assert contract == SAFETY_FUNCTIONS
-    mons = default_monitors(robot)
-    assert {m.monitor_id: m.safety_function_id for m in mons} == contract
+    mons = default_monitors(robot)  # the built-in set: no records, so nothing to audit against
+    runtime = {k: v for k, v in contract.items() if k != "parameter_integrity"}
+    assert {m.monitor_id: m.safety_function_id for m in mons} == runtime
     assert mons[0].monitor_id == "finite_values"

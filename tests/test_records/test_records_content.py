@@ -28,14 +28,14 @@ C5 = {
     "elbow_speed": "SF-ELBOW-SPEED", "joint_limits": "SF-JOINT-LIMITS",
     "torque_limit": "SF-TORQUE-LIMIT", "sensor_sanity": "SF-SENSOR-SANITY",
     "singularity": "SF-SINGULARITY", "ik_jump": "SF-IK-JUMP", "watchdog": "SF-WATCHDOG",
-    "workspace": "SF-WORKSPACE",
+    "workspace": "SF-WORKSPACE", "parameter_integrity": "SF-PARAM-INTEGRITY",
 }  # fmt: skip
 # Fault kinds the fault-injection layer offers (issue 4 / the brief).
 SIMULATED = {
     "force_dropout", "force_freeze", "force_bias", "force_gain", "force_spike", "force_noise",
     "force_nan", "encoder_offset", "encoder_stuck", "torque_loss", "torque_saturation",
     "torque_runaway", "comm_delay", "packet_loss", "reference_freeze", "wall_shift",
-    "wall_removed", "obstacle", "payload",
+    "wall_removed", "obstacle", "payload", "config_tamper",
 }  # fmt: skip
 
 
@@ -211,7 +211,7 @@ def test_trees_compute_and_agree_with_the_fta_engine(records: RecordSet) -> None
 
 def test_fault_kinds_agree_with_the_fault_injection_layer(records: RecordSet) -> None:
     faults = pytest.importorskip("sim.faults")
-    registry = set(faults.FAULT_KINDS)
+    registry = set(faults.FAULT_KINDS) | set(faults.CONFIGURATION_KINDS)
     assert records.analysis is not None
     assert set(records.analysis.fault_kinds) == registry
     named = {k for r in (*records.hazards, *records.hazop_entries, *records.fmea_entries)
@@ -224,7 +224,7 @@ def test_monitor_ids_agree_with_the_monitors_package(records: RecordSet) -> None
     base = importlib.import_module("monitors.base")
     found: dict[str, str] = {}
     for name in ("error_bounds", "finite", "force", "limits", "sensor", "singularity", "speed",
-                 "watchdog", "workspace"):  # fmt: skip
+                 "watchdog", "workspace", "integrity"):  # fmt: skip
         module = importlib.import_module(f"monitors.{name}")
         for obj in vars(module).values():
             if (

@@ -306,6 +306,12 @@ EXPECTED: dict[str, tuple[str, str, Level, str]] = {
         Level.WARNING,
         "fmea/FMEA-002.yaml",
     ),
+    "draft-placeholder": (
+        "draft",
+        "harm still say 'TO COMPLETE': complete them or set status: draft",
+        Level.ERROR,
+        "hazard-log/HZ-001.yaml",
+    ),
 }
 
 

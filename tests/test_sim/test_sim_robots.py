@@ -12,7 +12,7 @@ import pytest
 from controllers import robot
 from controllers.schemes.factory import SCHEMES
 from safety.cli import main
-from sim.guarding import guard_monitors
+from sim.monitor_set import monitor_set
 from sim.task import BRANCH_HINT, make_task
 from sim.workspace import LIMIT_MARGIN, PUMA_SITE, find_site, site_for
 
@@ -51,7 +51,7 @@ def test_a_found_site_is_regular_and_inside_the_limits(name: str) -> None:
 def test_guard_monitors_build_for_every_built_in_arm() -> None:
     for name in ("puma560", "ur5e", "kr6r700sixx"):
         arm = robot(name)
-        ids = [m.monitor_id for m in guard_monitors(arm)]
+        ids = [m.monitor_id for m in monitor_set(arm)]
         assert "singularity" in ids and len(ids) == len(set(ids))
 
 

@@ -1,9 +1,10 @@
 """The guarded closed loop the hazard-trace checks inject their faults into.
 
 ``closed_loop`` (session-scoped, so ``@given`` checks may use it) builds the plant, the
-scheme, the task and the guard with the default monitor set, filtered through the check's
-mutation switch (:func:`safety.pytest_plugin.current_mitigation`), runs the loop with the
-check's faults and returns an :class:`Outcome` measured on the plant's *truth* (true contact
+scheme, the task and the guard with the monitor set forceguard's records define
+(:func:`sim.monitor_set.monitor_set`), filtered through the check's mutation switch
+(:func:`safety.pytest_plugin.current_mitigation`), runs the loop with the check's faults and
+returns an :class:`Outcome` measured on the plant's *truth* (true contact
 force, true tool motion), never on what the guard saw.
 """
 
@@ -18,12 +19,13 @@ import numpy as np
 import pytest
 
 from controllers.schemes.factory import make_scheme
-from monitors import GuardedController, default_monitors, guard
+from monitors import GuardedController, Monitor, guard
 from monitors.verdict import Reaction
 from safety import store
 from safety.pytest_plugin import current_mitigation
 from sim.faults import FaultSet
 from sim.loop import Trace, simulate
+from sim.monitor_set import INTEGRITY, MonitorSet, monitor_set
 from sim.plant import Plant, PlantConfig
 from sim.task import make_task
 
@@ -116,10 +118,14 @@ class ClosedLoop:
         self.config = PlantConfig()
         self.robot = Plant(self.config).robot
         self.limits = self.robot.limits
-        self.defaults = {m.monitor_id: m for m in default_monitors(self.robot)}
+        self.defaults = {m.monitor_id: m for m in monitor_set(self.robot)}
+
+    def monitor_set(self) -> MonitorSet:
+        """A fresh monitor set of forceguard's records for the session's robot."""
+        return monitor_set(self.robot)
 
     def monitor_config(self, monitor_id: str) -> Any:
-        """The default monitor set's configuration of ``monitor_id`` (its implemented limits)."""
+        """The records' monitor set's configuration of ``monitor_id`` (its implemented limits)."""
         return self.defaults[monitor_id].config  # type: ignore[attr-defined]
 
     def run(
@@ -131,7 +137,7 @@ class ClosedLoop:
         seed: int = 0,
         plant_config: PlantConfig | None = None,
         task_overrides: dict[str, float] | None = None,
-        monitor_overrides: dict[str, Any] | None = None,
+        monitors: Sequence[Monitor] | None = None,
         scheme_overrides: dict[str, Any] | None = None,
         contain: bool = False,
     ) -> Outcome:
@@ -144,7 +150,7 @@ class ClosedLoop:
             seed: Seed of the fault set's random draws.
             plant_config: Plant configuration (default :class:`PlantConfig`).
             task_overrides: :func:`sim.task.make_task` overrides.
-            monitor_overrides: Keyword overrides for :func:`monitors.default_monitors`.
+            monitors: The monitor set (default: the records', :meth:`monitor_set`).
             scheme_overrides: Config overrides for :func:`controllers.make_scheme`.
             contain: Return an exception escaping the loop in the outcome (see
                 :meth:`run_task`).
@@ -164,7 +170,7 @@ class ClosedLoop:
             duration=duration,
             seed=seed,
             plant_config=config,
-            monitor_overrides=monitor_overrides,
+            monitors=monitors,
             scheme_overrides=scheme_overrides,
             contain=contain,
         )
@@ -179,11 +185,14 @@ class ClosedLoop:
         duration: float,
         seed: int = 0,
         plant_config: PlantConfig | None = None,
-        monitor_overrides: dict[str, Any] | None = None,
+        monitors: Sequence[Monitor] | None = None,
         scheme_overrides: dict[str, Any] | None = None,
         contain: bool = False,
     ) -> Outcome:
         """Like :meth:`run`, with any task (``reference(t)``) and start configuration ``q0``.
+
+        A mutant that removes other monitors is a design without those safety functions:
+        the parameter-integrity monitor, which would refuse it, is left out with them.
 
         When the mutation removes ``finite_values``, the guard's own non-finite containment
         (SF-FINITE: its default finite-value check, and turning a controller exception or a
@@ -192,11 +201,16 @@ class ClosedLoop:
         loop is returned in :attr:`Outcome.escaped` instead of raised.
         """
         plant = Plant(plant_config or self.config)
-        monitors = default_monitors(plant.robot, **(monitor_overrides or {}))
+        given = monitor_set(plant.robot) if monitors is None else monitors
+        mset = list(given)
         switch = current_mitigation()
-        kept = switch.apply(monitors)
-        removed = tuple(m.monitor_id for m in monitors if m not in kept)
-        options = {"finite_check": False} if "finite_values" in removed else {}
+        kept = switch.apply(mset)
+        removed = tuple(m.monitor_id for m in mset if m not in kept)
+        if removed and INTEGRITY not in removed:
+            kept = [m for m in kept if m.monitor_id != INTEGRITY]
+        options: dict[str, Any] = dict(given.guard_options) if isinstance(given, MonitorSet) else {}
+        if "finite_values" in removed:
+            options["finite_check"] = False
         guarded = guard(
             make_scheme(scheme, plant.robot, **(scheme_overrides or {})),
             kept,

@@ -1,7 +1,8 @@
 """Runtime and analysis agree on ids, every way round (checked here, never imported by safety).
 
-* every active safety-function record names a monitor of the default set, and that monitor
-  declares the record's uid as the safety function it implements;
+* every active safety-function record names a monitor of the set built from the records
+  (:func:`sim.monitor_set.monitor_set`), and that monitor declares the record's uid as the
+  safety function it implements;
 * every monitor of the default set declares a safety function that has an active record, and
   that record names the monitor back;
 * ``analysis.yaml`` lists exactly the monitors of the default set;
@@ -16,9 +17,9 @@ from pathlib import Path
 import pytest
 
 from controllers import Puma560
-from monitors import default_monitors
 from safety import store
 from safety.trace import load_view
+from sim.monitor_set import monitor_set
 
 
 @pytest.fixture(scope="module")
@@ -28,7 +29,7 @@ def records() -> store.RecordSet:
 
 @pytest.fixture(scope="module")
 def declared() -> dict[str, str]:
-    return {m.monitor_id: m.safety_function_id for m in default_monitors(Puma560())}
+    return {m.monitor_id: m.safety_function_id for m in monitor_set(Puma560())}
 
 
 def test_every_safety_function_names_a_monitor_that_names_it_back(
