@@ -29,10 +29,13 @@ Number = StrictFloat | StrictInt
 
 
 class Parameter(BaseModel):
-    """One parameter of a safety function, as designed (the monitor's config carries the value).
+    """One limit of a safety function: the source of the value its monitor's config holds.
+
+    The simulator builds each monitor's config from these (``sim.monitor_set``); a name that
+    is not a field of the monitor's config (nor one of the few documented there) is refused.
 
     Attributes:
-        name: Parameter name as the monitor's config calls it.
+        name: Parameter name as the monitor's config calls it (e.g. ``max_force``).
         value: Number, text, or a vector of numbers.
         unit: SI unit in brackets' sense (``N``, ``m/s``, ``rad``, ``1``, ``s``).
         source: Where the value comes from (standard, table, measurement).

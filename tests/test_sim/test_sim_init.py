@@ -1,4 +1,8 @@
-"""``forceguard init``: a new cell's records validate, trace and report, from a temporary folder."""
+"""``forceguard init``: a new cell's records validate and report, from a temporary folder.
+
+The whole quick-start path (init, edit one hazard, stamp, validate, trace, report) runs as the
+tested snippet of ``docs/getting-started.md``; here the records themselves are checked.
+"""
 
 from __future__ import annotations
 
@@ -14,12 +18,11 @@ from sim.monitor_set import monitor_set
 from sim.workspace import arm
 
 
-def test_init_then_validate_trace_and_report(
+def test_init_then_validate_and_report(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     monkeypatch.chdir(tmp_path)
     monkeypatch.delenv("FORCEGUARD_HAZARDS", raising=False)
-    monkeypatch.setenv("FORCEGUARD_TRACE_PROFILE", "quick")
     assert main(["init", "cell", "--robot", "puma560", "--task", "paper-circle"]) == 0
     capsys.readouterr()
 
@@ -30,13 +33,10 @@ def test_init_then_validate_trace_and_report(
     assert {f"HZ-{i:03d}" for i in range(1, len(HAZARDS) + 1)} <= drafts
     assert "FMEA-001" in drafts and "HS-001" in drafts
 
-    evidence = tmp_path / "evidence.xml"
-    code = main(["trace", "--hazards", "cell", "--tests", "cell/tests", "--junit", str(evidence)])
-    out = capsys.readouterr().out
-    assert code in (0, 1), out  # 1: the starter log has hazards without a check yet
-    checks = sum(1 for h in HAZARDS if h.check)
-    assert f"{checks}/{checks} checks passing (100 %)" in out, out
-    assert "records: cell (--hazards)" in out
+    checks = (tmp_path / "cell" / "tests" / "test_cell_checks.py").read_text(encoding="utf-8")
+    for i, hazard in enumerate(HAZARDS, start=1):
+        assert (f'@pytest.mark.hazard("HZ-{i:03d}")' in checks) == bool(hazard.check)
+    compile(checks, "test_cell_checks.py", "exec")
 
     assert main(["report", "--hazards", "cell", "--out", "report"]) == 0
     html = (tmp_path / "report" / "safety-report.html").read_text(encoding="utf-8")
@@ -44,15 +44,15 @@ def test_init_then_validate_trace_and_report(
 
 
 def test_the_new_records_state_the_limits_the_monitors_enforce_on_the_arm(tmp_path: Path) -> None:
-    assert main(["init", str(tmp_path / "cell"), "--robot", "ur5e"]) == 0
-    robot = arm("ur5e")
+    assert main(["init", str(tmp_path / "cell"), "--robot", "kr6r700sixx"]) == 0
+    robot = arm("kr6r700sixx")
     mine, own = monitor_set(robot, tmp_path / "cell"), monitor_set(robot)
     assert mine.limits["joint_speed"]["max_speed"] == tuple(float(v) for v in robot.limits.velocity)
     for monitor_id, fields in own.limits.items():  # the same monitors, the same values
         for name, value in fields.items():
             assert mine.limits[monitor_id][name] == pytest.approx(value, rel=1e-12), name
     analysis = store.load(tmp_path / "cell").analysis
-    assert analysis is not None and "ur5e" in analysis.system
+    assert analysis is not None and "kr6r700sixx" in analysis.system
 
 
 def test_init_refuses_a_folder_in_use_and_an_unknown_task(

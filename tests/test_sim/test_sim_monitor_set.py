@@ -149,3 +149,17 @@ def test_bad_tamper_specs_are_refused_naming_the_field(spec: str, field: str) ->
         parse_tamper(spec)
     assert info.value.field == field
     assert parse_tamper("config_tamper:remove=watchdog") == Tamper("watchdog")
+
+
+def test_a_campaign_with_other_records_names_them_and_their_fingerprint(tmp_path: Path) -> None:
+    from sim.evidence import META, run_evidence
+
+    copy = _copy(tmp_path)
+    _set_parameter(copy, "SF-TCP-SPEED", "max_speed", 1.2)
+    out = tmp_path / "campaign"
+    data = run_evidence(out, kinds=["force_nan"], seeds=[0], commit="0123abc", hazards=copy)
+    meta = json.loads((out / META).read_text())
+    assert meta["hazards"] == str(copy)
+    assert meta["monitor_set_fingerprint"] == monitor_set(ROBOT, copy).fingerprint
+    assert meta["monitor_set_fingerprint"] != monitor_set(ROBOT).fingerprint
+    assert data["fault_kinds"]["force_nan"]["injected"] == 1
