@@ -104,9 +104,10 @@ def run(args: argparse.Namespace) -> int:
     root: Path = (args.root or default_root()).resolve()
     if not root.is_dir():
         raise UsageError(f"--root {args.root}: not a directory")
-    # a test path that exists from the working directory is that one; otherwise under --root
+    # a relative test path is under --root; one found only from the working directory is that
     tests = tuple(
-        str(Path(t).resolve()) if Path(t).exists() else t for t in (args.tests or ("tests",))
+        str(Path(t).resolve()) if not (root / t).exists() and Path(t).exists() else t
+        for t in (args.tests or ("tests",))
     )
     profile = args.profile or default_profile()
     valid = known_profiles(root, tests)

@@ -33,9 +33,11 @@ def test_forceguard_records_miss_their_plr(capsys: pytest.CaptureFixture[str]) -
         assert "vs PLr" in block.split("\n  SRP-", 1)[0]
     assert "single channel (implemented)" in out
     assert "two channel (design, not implemented)" in out
-    for function in load(default_hazards_dir()).safety_functions:
+    functions = load(default_hazards_dir()).safety_functions
+    for function in functions:
         assert f"FAIL {function.uid}: PLr {function.plr.value}; as implemented" in out
-    assert "15 of 15 safety function(s) miss their PLr as implemented" in out
+    n = len(functions)
+    assert f"{n} of {n} safety function(s) miss their PLr as implemented" in out
 
 
 def test_a_passing_architecture_exits_0(
