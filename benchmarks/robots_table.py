@@ -3,7 +3,7 @@
 * **Nominal circle** (``arms_nominal.md``): for each arm and each of the six schemes, the rms
   force error and rms radial error over the steady part (the paper's figures), the peak
   contact force, the time to contact, whether the run diverged, and how many events the
-  default monitors (:func:`sim.guarding.guard_monitors`) raise on the same run guarded (0
+  default monitors (:func:`sim.monitor_set.monitor_set`) raise on the same run guarded (0
   expected). Each arm's task is placed in its workspace by :func:`sim.workspace.setup`.
 * **Stability sweep** (``arms_sweep.md``, with ``--sweep-samples N``): ``forceguard sweep
   --robot NAME`` on each arm; per disturbance kind one table, a row per arm and scheme, the

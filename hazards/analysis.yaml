@@ -79,6 +79,7 @@ monitors:
 - encoder_cross
 - force_cross
 - drive_feedback
+- parameter_integrity
 fault_kinds:
 - force_dropout
 - force_freeze
@@ -107,6 +108,7 @@ fault_kinds:
 - brake_not_holding
 - controller_hang
 - power_loss
+- config_tamper
 sources:
 - IEC 61882:2016 (HAZOP guidewords, Tables 1-2)
 - IEC 60812:2018 (FMEA worksheet)

@@ -36,6 +36,12 @@ from monitors.force import (
 )
 from monitors.guard import GuardedController, events_to_json, guard
 from monitors.inputs import CellInputs
+from monitors.integrity import (
+    ConfigurationAuditor,
+    ParameterIntegrityError,
+    ParameterIntegrityMonitor,
+    limits_fingerprint,
+)
 from monitors.limits import (
     JointLimitsConfig,
     JointLimitsMonitor,
@@ -65,7 +71,7 @@ from monitors.verdict import Event, Reaction, SafeState, Verdict
 from monitors.watchdog import WatchdogConfig, WatchdogMonitor
 from monitors.workspace import WorkspaceConfig, WorkspaceMonitor
 
-#: The monitor id → safety-function uid table of the contracts (C5).
+#: The monitor id → safety-function uid table: every monitor type of this package.
 SAFETY_FUNCTIONS: dict[str, str] = {
     m.monitor_id: m.safety_function_id
     for m in (
@@ -73,7 +79,7 @@ SAFETY_FUNCTIONS: dict[str, str] = {
         JointErrorMonitor, JointSpeedMonitor, TcpSpeedMonitor, ElbowSpeedMonitor,
         JointLimitsMonitor, TorqueLimitMonitor, SensorSanityMonitor, SingularityMonitor,
         IkJumpMonitor, WatchdogMonitor, WorkspaceMonitor, StopInputMonitor,
-        ReducedSpeedMonitor,
+        ReducedSpeedMonitor, ParameterIntegrityMonitor,
     )
 }  # fmt: skip
 
@@ -83,6 +89,7 @@ __all__ = [
     "CartesianErrorConfig",
     "CartesianErrorMonitor",
     "CellInputs",
+    "ConfigurationAuditor",
     "ContactForceConfig",
     "ContactForceMonitor",
     "ContactNotPermitted",
@@ -114,6 +121,8 @@ __all__ = [
     "MonitorsError",
     "Observation",
     "ObservationBuilder",
+    "ParameterIntegrityError",
+    "ParameterIntegrityMonitor",
     "PointSpeedConfig",
     "Reaction",
     "ReducedSpeedMonitor",
@@ -137,4 +146,5 @@ __all__ = [
     "default_monitors",
     "events_to_json",
     "guard",
+    "limits_fingerprint",
 ]

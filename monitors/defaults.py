@@ -1,10 +1,11 @@
-"""The default monitor set: every safety function of the contract table, with sourced limits.
+"""The monitors' built-in set: one monitor per safety function, each with its config's defaults.
 
-Every default is chosen so that the six nominal circle tasks never trip (measured with
-``benchmarks/fault_campaign.py``: 0 events), and each comes from a source or a measurement
-(the largest value of the six nominal tasks, "nominal max" below):
+The limits of a guarded run come from the safety-function records, not from here:
+``sim.monitor_set.monitor_set(robot, hazards)`` reads a records folder's functions and makes
+each monitor's config from them (``forceguard simulate --guard``, the fault campaign and the
+hazard-trace checks use forceguard's own records that way), and adds the parameter-integrity
+monitor that makes the guard refuse a set differing from them.
 
-=================  ==========================================================================
 contact_force      ‖F‖ ≤ 110 N (ISO/TS 15066 Table A.2 quasi-static, abdomen: the lowest
                    permissible region), tolerance 25 N (UR e-Series tool force); stop 1 with
                    a release motion (nominal max 47 N at a contact onset)
@@ -38,6 +39,12 @@ stop_input         the cell's protective-stop input (``CellInputs.stop_demand``)
 reduced_speed      while the cell's presence input is on (``CellInputs.presence``): TCP speed
                    250 mm/s (ISO 10218-1 reduced speed), no tolerance band; stop 0
 =================  ==========================================================================
+=======
+:func:`default_monitors` is what this package offers without any records (``monitors``
+imports no records): the config classes' own defaults, with the robot's joint, speed and
+torque limits and singularity geometry. It suits unit tests and a set built by hand; it
+carries no parameter-integrity monitor (there is nothing to audit against), and nothing keeps
+its values equal to any record.
 """
 
 from __future__ import annotations
@@ -77,7 +84,7 @@ def default_monitors(
     workspace: WorkspaceConfig | None = None,
     inputs: CellInputs | None = None,
 ) -> list[Monitor]:
-    """The default set, one monitor per safety function of the contract table.
+    """The built-in set, one monitor per runtime safety function, configs at their defaults.
 
     Args:
         robot: The robot model; its joint position, speed and torque limits and its geometry

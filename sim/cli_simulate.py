@@ -5,8 +5,10 @@ path on the Y–Z plane with the contact force along it, Figs 8–10), ``force.p
 Figs 11–13), ``trace.npz`` and ``metrics.json``; without ``--out`` it writes no file. It prints
 the metrics (``--json``: as one JSON document, a list when ``--scheme all``). ``--fault SPEC``
 (repeatable) injects faults from :mod:`sim.faults`; ``--guard`` wraps the controller in
-:func:`monitors.guard` with :func:`sim.guarding.guard_monitors` (the default monitors,
-configured for the arm), and the metrics then carry ``events`` and ``safe_state``.
+:func:`monitors.guard` with :func:`sim.monitor_set.monitor_set` (the monitors the safety
+functions of the records folder define, for the arm; ``--hazards DIR``, else the folder rule),
+and the metrics then carry ``events``, ``safe_state`` and ``monitor_set`` (the folder and the
+limits' fingerprint).
 ``--robot NAME`` runs a built-in arm, its plant and task placed by :func:`sim.workspace.setup`.
 ``--task NAME|FILE`` runs a built-in task or a task file instead (:mod:`sim.tasks`: its surface
 in the plant, its metrics in the surface's terms, ``path.png``), refused before the run when the
@@ -26,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 from safety.cli import UsageError, add_set_argument
+from safety.folder import add_hazards_argument
 
 #: Longest accepted ``--duration`` [s].
 MAX_DURATION = 600.0
@@ -187,6 +190,7 @@ def run_scheme(
     presence: bool = False,
     task: Any = None,
     friction: float | None = None,
+    hazards: Any = None,
 ) -> dict[str, Any]:
     """Run one nominal circle task; write figures, trace and metrics under ``out_dir/scheme``.
 
@@ -196,7 +200,7 @@ def run_scheme(
         settings: Controller configuration overrides (see :func:`controllers.make_scheme`).
         duration: Simulated time [s]; the task's nominal duration by default.
         faults: Fault specs for :func:`sim.faults.parse_fault_spec`.
-        use_guard: Wrap the controller in the default monitors.
+        use_guard: Wrap the controller in the monitors of the records (``hazards``).
         seed: Seed of the fault set.
         figures: Whether to write the PNG figures.
         robot: A built-in arm's name or a :class:`controllers.Robot`; the plant, the task's
@@ -208,6 +212,8 @@ def run_scheme(
             reduced speed, 250 mm/s (SF-REDUCED-SPEED).
         task: A task file (:func:`sim.tasks.load_task`); the paper's circle when None.
         friction: Coulomb μ of the task's surface, replacing the file's (with ``task``).
+        hazards: The records folder whose safety functions define the monitors (default:
+            forceguard's own records).
 
     Returns:
         The metrics dictionary (plus ``events``/``safe_state`` with the guard, ``files``).
@@ -240,14 +246,20 @@ def run_scheme(
     plant.inputs.presence = presence
     if use_guard:
         from monitors import guard
-        from sim.guarding import guard_monitors
+        from sim.monitor_set import MonitorSet, monitor_set
 
+        mset = (
+            hazards
+            if isinstance(hazards, MonitorSet)
+            else monitor_set(plant.robot, hazards, inputs=plant.inputs)
+        )
         guarded = guard(
             controller,
-            guard_monitors(plant.robot, inputs=plant.inputs),
+            mset,
             kinematics=plant.robot,
             control_period=plant.control_period,
             actuators=plant,
+            **mset.guard_options,
         )
         controller = guarded
     states: Any = None
@@ -277,6 +289,7 @@ def run_scheme(
     if guarded is not None:
         metrics["events"] = [e.to_dict() for e in guarded.events]
         metrics["safe_state"] = guarded.safe_state.name
+        metrics["monitor_set"] = {"records": mset.source, "fingerprint": mset.fingerprint}
     folder = None if out_dir is None else out_dir / scheme
     still_path = folder / "still.png" if still and folder is not None else None
     files = _render(scheme, plant, trace, states, video, still_path)
@@ -408,6 +421,9 @@ def handle(args: argparse.Namespace) -> int:
     task = load_task_argument(args.task)
     friction = parse_friction(args.friction, task)
     check_faults(args.fault, schemes, duration or task_duration(task, schemes[0], robot))
+    from sim.monitor_set import cli_monitor_set
+
+    hazards = cli_monitor_set(robot, args.hazards).source if args.guard else None
     out = None if args.out is None else Path(args.out)
     video = check_video(args.video, schemes)
     if args.still and out is None:
@@ -429,6 +445,7 @@ def handle(args: argparse.Namespace) -> int:
                 presence=args.presence,
                 task=task,
                 friction=friction,
+                hazards=hazards,
             )
         except SimError as exc:  # a task the arm cannot do, a bad waypoint file: before the run
             if task is None:
@@ -479,8 +496,11 @@ def register(subparsers: Any) -> None:
         help="KIND:PARAMS@T0-T1 (repeatable; see `forceguard faults`)",
     )
     p.add_argument(
-        "--guard", action="store_true", help="wrap the controller in the default safety monitors"
+        "--guard",
+        action="store_true",
+        help="wrap the controller in the safety monitors the records' safety functions define",
     )
+    add_hazards_argument(p)
     p.add_argument("--seed", type=int, default=0, help="seed of the fault set (default 0)")
     p.add_argument(
         "--video",

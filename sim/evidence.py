@@ -84,6 +84,8 @@ class FaultRun:
         channels: The guard's architecture (1 or 2).
         robot: The built-in arm (its plant, task site and monitors; see
             :func:`sim.faults.outcome.run_scenario`).
+        hazards: The records folder whose safety functions define the monitors ("":
+            forceguard's own).
     """
 
     index: int
@@ -92,6 +94,7 @@ class FaultRun:
     without: tuple[str, ...] = ()
     channels: int = 1
     robot: str = ROBOTS[0]
+    hazards: str = ""
 
 
 def make_runs(
@@ -100,12 +103,13 @@ def make_runs(
     without: Iterable[str] = (),
     channels: int = 1,
     robot: str = ROBOTS[0],
+    hazards: str = "",
 ) -> list[FaultRun]:
     """Every (kind, seed) in a fixed order: kind by kind, seeds ascending."""
     seeds, leave_out = tuple(seeds), tuple(sorted(without))
     kinds = tuple(kinds)
     return [
-        FaultRun(i * len(seeds) + j, kind, seed, leave_out, channels, robot)
+        FaultRun(i * len(seeds) + j, kind, seed, leave_out, channels, robot, hazards)
         for i, kind in enumerate(kinds)
         for j, seed in enumerate(seeds)
     ]
@@ -123,6 +127,7 @@ def run_fault(run: FaultRun) -> dict[str, Any]:
         without=run.without,
         channels=run.channels,
         robot=run.robot,
+        hazards=run.hazards or None,
     )
     detected = o.detected_after
     if detected is None:
@@ -176,6 +181,7 @@ def run_evidence(
     confidence: float = CONFIDENCE,
     without: Iterable[str] = (),
     architecture: str = "single_channel",
+    hazards: Path | None = None,
     resume: bool = False,
     executor: Executor | None = None,
     window: int = 8,
@@ -194,6 +200,8 @@ def run_evidence(
         without: Default monitors left out of the guard (to measure what each contributes;
             never for evidence of the guard as built).
         architecture: ``single_channel`` or ``two_channel`` (:data:`ARCHITECTURES`).
+        hazards: The records folder whose safety functions define the monitors (default:
+            forceguard's own); ``meta.json`` names it and the limits' fingerprint.
         resume: Continue the campaign in ``out``: check it ran the same commit, robot, task,
             kinds, seeds and monitors, and run only the runs not yet finished.
         executor: Where to run (``None``: serially here).
@@ -234,7 +242,20 @@ def run_evidence(
         "without": sorted(without),
         "architecture": architecture,
     }
-    plan = make_runs(kinds, seeds, without, ARCHITECTURES[architecture], robot)
+    if hazards is not None:
+        from sim.monitor_set import monitor_set
+        from sim.workspace import arm
+
+        meta["hazards"] = str(hazards)
+        meta["monitor_set_fingerprint"] = monitor_set(arm(robot), hazards).fingerprint
+    plan = make_runs(
+        kinds,
+        seeds,
+        without,
+        ARCHITECTURES[architecture],
+        robot,
+        "" if hazards is None else str(hazards),
+    )
     out.mkdir(parents=True, exist_ok=True)
     meta_path, runs_path, campaign_path = out / META, out / RUNS, out / CAMPAIGN
     if resume:

@@ -21,7 +21,7 @@ detection_method: The guard's stop-input monitor and latch, verified by the haza
 prevention_controls:
 - The guard latches every stop until its reset(), refused while the demand is on
 detection_controls:
-- {uid: SF-STOP-INPUT, fingerprint: ImKPdaVkpkHIeAl8TqRSB-v2GmNdvxrg6q2A52mYASg}
+- {uid: SF-STOP-INPUT, fingerprint: tejhIowEqhRQOoa8eVGnNjPfgySGYqpDT05anLXSGXw}
 faults:
 - stop_demand
 ratings:

@@ -18,7 +18,7 @@ hazards:
 detection_method: Encoder cross-monitoring (two-channel mode)
 prevention_controls: []
 detection_controls:
-- {uid: SF-ENCODER-CROSS, fingerprint: LYTmgtaNXt6Gp3zItQOiD-6-mm2nvWmiXwYFPZs-GWE}
+- {uid: SF-ENCODER-CROSS, fingerprint: wN7bkPDzHXt7Enpcl8RiadeSNOs9V9dieRBvC2DNmOE}
 faults:
 - encoder2_offset
 ratings:

@@ -18,7 +18,7 @@ hazards:
 detection_method: Force cross-monitoring (two-channel mode)
 prevention_controls: []
 detection_controls:
-- {uid: SF-FORCE-CROSS, fingerprint: P-Pa2_0eHhvFvYLREK9YApML6mvhhXida3h_9SHBTsI}
+- {uid: SF-FORCE-CROSS, fingerprint: eNMOUwDqrnd3lWzsxJ_BIFaMOMj23NoBC5NA2bzupMo}
 faults:
 - torque_sensor_bias
 ratings:

@@ -18,7 +18,7 @@ hazards:
 detection_method: STO read-back (two-channel mode); the other STO channel removes power
 prevention_controls: []
 detection_controls:
-- {uid: SF-DRIVE-FEEDBACK, fingerprint: Dq5Bmoa_TyVp469IvBjRPln5nlMmIq2mMuaQ8BfOtHM}
+- {uid: SF-DRIVE-FEEDBACK, fingerprint: traCsRxBvXv25M81B0DQaYl-hvrE2zH-vnwSm15HPQc}
 faults:
 - sto_stuck
 ratings:

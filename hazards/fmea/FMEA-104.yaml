@@ -18,7 +18,7 @@ hazards:
 detection_method: Brake read-back (two-channel mode); the other brake channel applies the brake
 prevention_controls: []
 detection_controls:
-- {uid: SF-DRIVE-FEEDBACK, fingerprint: Dq5Bmoa_TyVp469IvBjRPln5nlMmIq2mMuaQ8BfOtHM}
+- {uid: SF-DRIVE-FEEDBACK, fingerprint: traCsRxBvXv25M81B0DQaYl-hvrE2zH-vnwSm15HPQc}
 faults:
 - brake_not_holding
 ratings:

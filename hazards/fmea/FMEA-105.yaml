@@ -19,7 +19,7 @@ hazards:
 detection_method: Drives' watchdog on the monitoring channel's heartbeat (two-channel mode)
 prevention_controls: []
 detection_controls:
-- {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+- {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 faults:
 - controller_hang
 ratings:

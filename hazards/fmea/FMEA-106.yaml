@@ -19,7 +19,7 @@ hazards:
 detection_method: 'Drive power read-back (two-channel mode): stop 0 applies both brake channels'
 prevention_controls: []
 detection_controls:
-- {uid: SF-DRIVE-FEEDBACK, fingerprint: Dq5Bmoa_TyVp469IvBjRPln5nlMmIq2mMuaQ8BfOtHM}
+- {uid: SF-DRIVE-FEEDBACK, fingerprint: traCsRxBvXv25M81B0DQaYl-hvrE2zH-vnwSm15HPQc}
 faults:
 - power_loss
 ratings:

@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-DRIVE-FEEDBACK
-revision: 1
+revision: 2
 status: proposed
 active: true
 title: Safety outputs read back
@@ -8,11 +8,7 @@ monitor_id: drive_feedback
 description: 'Reads back drive power, the STO contacts and the brake outputs against what the monitoring
   channel sent the cycle before: power lost while running, or an output that did not switch, is a
   category 0 stop.'
-parameters:
-- name: read_back_delay
-  value: 1
-  unit: '1'
-  source: SR-102 (outputs of one cycle read at the next)
+parameters: []
 reaction: stop0
 max_response_time_s: 0.002
 plr: d
@@ -23,5 +19,5 @@ hazards:
 requirements:
 - {uid: SR-102, fingerprint: firpgGmY9sDUBPl9lKbbob5YaYWHiC_-RZrdk9QvqmU}
 implementation_note: Implemented by the monitor 'drive_feedback' of the monitors package, run by the
-  guard in its two-channel mode (channels=2) only; the values above are the design parameters, the
-  monitor's frozen config holds the defaults.
+  guard in its two-channel mode (channels=2) only; sim.monitor_set builds its config from the parameters
+  above (each named as the config field it sets) and the reaction.

@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-ENCODER-CROSS
-revision: 1
+revision: 2
 status: proposed
 active: true
 title: Encoder cross-monitoring
@@ -22,5 +22,5 @@ hazards:
 requirements:
 - {uid: SR-101, fingerprint: m_CGEjafBaMEXZ8MGabFuwltwoJqTCvON4FwocElJEk}
 implementation_note: Implemented by the monitor 'encoder_cross' of the monitors package, run by the
-  guard in its two-channel mode (channels=2) only; the values above are the design parameters, the
-  monitor's frozen config holds the defaults.
+  guard in its two-channel mode (channels=2) only; sim.monitor_set builds its config from the parameters
+  above (each named as the config field it sets) and the reaction.

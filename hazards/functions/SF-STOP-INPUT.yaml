@@ -1,6 +1,6 @@
 schema_version: '1'
 uid: SF-STOP-INPUT
-revision: 1
+revision: 2
 status: proposed
 active: true
 title: Protective-stop input, latched until an explicit reset
@@ -9,11 +9,7 @@ description: 'Stops the arm while the cell''s protective-stop input demands it (
   curtain broken). The guard latches the stop: its state never falls back to RUN by itself, and its
   reset() is refused while the demand is still on, so the arm restarts only after the demand is gone
   and an explicit reset.'
-parameters:
-- name: reaction_category
-  value: 1
-  unit: '-'
-  source: IEC 60204-1 §9.2.2 (protective stop, category 1); ISO 10218-1
+parameters: []
 reaction: stop1
 max_response_time_s: 0.002
 plr: d

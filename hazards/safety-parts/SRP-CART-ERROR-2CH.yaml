@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Cartesian error bound: two channels (as simulated)'
-function: {uid: SF-CART-ERROR, fingerprint: 7Bq3hPk3J0DgSj6IJ3B1Z_XDSbr5-q5DsN6OVwUnB8o}
+function: {uid: SF-CART-ERROR, fingerprint: xYpNc4xu-e2s2VFz6J9lTmJQvYikFVpTfHsuHzcU8BE}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

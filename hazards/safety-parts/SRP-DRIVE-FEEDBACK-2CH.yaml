@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Safety outputs read back: two channels (as simulated)'
-function: {uid: SF-DRIVE-FEEDBACK, fingerprint: Dq5Bmoa_TyVp469IvBjRPln5nlMmIq2mMuaQ8BfOtHM}
+function: {uid: SF-DRIVE-FEEDBACK, fingerprint: traCsRxBvXv25M81B0DQaYl-hvrE2zH-vnwSm15HPQc}
 architecture: two_channel
 implemented: true
 description: 'A safety function of the two-channel mode only (no single-channel architecture: it compares

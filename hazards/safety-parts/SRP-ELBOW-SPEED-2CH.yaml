@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Elbow speed limit: two channels (as simulated)'
-function: {uid: SF-ELBOW-SPEED, fingerprint: wr_D2WytLSobNaWyrV70FMzT6o44iD9qmMAMjYMSaXs}
+function: {uid: SF-ELBOW-SPEED, fingerprint: pg2eHkoqLyp960Cy8dEzl_SQ_AfeCuILn6jcZmfSh2s}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

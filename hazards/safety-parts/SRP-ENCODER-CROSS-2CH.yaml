@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Encoder cross-monitoring: two channels (as simulated)'
-function: {uid: SF-ENCODER-CROSS, fingerprint: LYTmgtaNXt6Gp3zItQOiD-6-mm2nvWmiXwYFPZs-GWE}
+function: {uid: SF-ENCODER-CROSS, fingerprint: wN7bkPDzHXt7Enpcl8RiadeSNOs9V9dieRBvC2DNmOE}
 architecture: two_channel
 implemented: true
 description: 'A safety function of the two-channel mode only (no single-channel architecture: it compares

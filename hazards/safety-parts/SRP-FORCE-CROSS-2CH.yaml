@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Force cross-monitoring: two channels (as simulated)'
-function: {uid: SF-FORCE-CROSS, fingerprint: P-Pa2_0eHhvFvYLREK9YApML6mvhhXida3h_9SHBTsI}
+function: {uid: SF-FORCE-CROSS, fingerprint: eNMOUwDqrnd3lWzsxJ_BIFaMOMj23NoBC5NA2bzupMo}
 architecture: two_channel
 implemented: true
 description: 'A safety function of the two-channel mode only (no single-channel architecture: it compares

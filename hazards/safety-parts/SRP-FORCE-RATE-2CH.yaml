@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Force rate limit: two channels (as simulated)'
-function: {uid: SF-FORCE-RATE, fingerprint: uAu_BklYJWNAx4Wy9O6HqnIWtMVdQ4EMg5XOOh4k72o}
+function: {uid: SF-FORCE-RATE, fingerprint: rYv7gV4-B8q-vRv6cf0Gk2RUZs22859cKyjg1tECmYY}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

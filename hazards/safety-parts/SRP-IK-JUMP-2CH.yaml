@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'IK reference jump: two channels (as simulated)'
-function: {uid: SF-IK-JUMP, fingerprint: a9j3Q5NwPJOYRAf_QXJTrlo08XOgPP0F8aOLuMIxmRs}
+function: {uid: SF-IK-JUMP, fingerprint: STj_LjJZZLHBR8c9u6SSf78m5oS1bkYxZd5CC_n5-kw}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Joint error bound: two channels (as simulated)'
-function: {uid: SF-JOINT-ERROR, fingerprint: Bcd1lQsGFeoDJRoFlkX7oHGABC9v_6YMR2mZQDZ0Ftc}
+function: {uid: SF-JOINT-ERROR, fingerprint: OBH4Xo0yejF0Ncwh3RhXL6JG11IHUXCGB9bNiNwakFg}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Joint position limits with margin: two channels (as simulated)'
-function: {uid: SF-JOINT-LIMITS, fingerprint: -nPbi3r0uZQ4a9PoYIljEQjzeAyi7Cy0Xu6_ZWGycHA}
+function: {uid: SF-JOINT-LIMITS, fingerprint: -7pMTP0sDkgJ79h1KWZEqJXwMiXYtsFEUiQbDX0aRUY}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Joint speed limit: two channels (as simulated)'
-function: {uid: SF-JOINT-SPEED, fingerprint: s_LquGLMM7_9Fd7Q9faUogGEYfSRaB9IcxNfBUWFKq8}
+function: {uid: SF-JOINT-SPEED, fingerprint: hhhyXwLjbqqUHcklEo5m_zeX6pSF9t6W61OMe2D1NxE}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

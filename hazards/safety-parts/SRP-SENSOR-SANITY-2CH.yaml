@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Force sensor sanity: two channels (as simulated)'
-function: {uid: SF-SENSOR-SANITY, fingerprint: HpKznhm5IJOpgE4QJe6W15UjUbFSRKUOQ4N_uJc4xBM}
+function: {uid: SF-SENSOR-SANITY, fingerprint: 47_sawXscFyEdNAaCyTnjs7AjrEEZlbwKSoCgvhe8pI}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Singularity proximity: two channels (as simulated)'
-function: {uid: SF-SINGULARITY, fingerprint: 9wfBcbDbcQSR5cJoZju2CnDFALSOoJP3kcuRhyYOsqQ}
+function: {uid: SF-SINGULARITY, fingerprint: 11EWcKbJ7LGmwThe-de-jB0-FEBSdMMbikzZtvKiWm8}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

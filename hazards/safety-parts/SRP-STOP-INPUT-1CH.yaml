@@ -4,7 +4,7 @@ revision: 1
 status: draft
 active: true
 title: 'Protective-stop input and latch: single channel (as implemented)'
-function: {uid: SF-STOP-INPUT, fingerprint: ImKPdaVkpkHIeAl8TqRSB-v2GmNdvxrg6q2A52mYASg}
+function: {uid: SF-STOP-INPUT, fingerprint: tejhIowEqhRQOoa8eVGnNjPfgySGYqpDT05anLXSGXw}
 architecture: single_channel
 implemented: true
 description: 'Logic and drive path as for every monitor; the protective-stop input device and its

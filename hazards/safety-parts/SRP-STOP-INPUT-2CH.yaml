@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Protective-stop input and latch: two channels (as simulated)'
-function: {uid: SF-STOP-INPUT, fingerprint: ImKPdaVkpkHIeAl8TqRSB-v2GmNdvxrg6q2A52mYASg}
+function: {uid: SF-STOP-INPUT, fingerprint: tejhIowEqhRQOoa8eVGnNjPfgySGYqpDT05anLXSGXw}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'TCP speed limit: two channels (as simulated)'
-function: {uid: SF-TCP-SPEED, fingerprint: I-QvSXJTE91PWp4PHfxV8W9yODibLewCVNppX3LU-Dg}
+function: {uid: SF-TCP-SPEED, fingerprint: _4pzBlbwI6sQ36ccABdzjoTeGI5vgXf2n-PehdJYXYY}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Torque command limits: two channels (as simulated)'
-function: {uid: SF-TORQUE-LIMIT, fingerprint: iFDkNb5xeNOtwgFGo6mGf8xg-iIEloTlPPOsVzb6v-I}
+function: {uid: SF-TORQUE-LIMIT, fingerprint: pNmRwrs5_twd5-uvTtOyXYQb0nCRhgKrRmrWt8du6-E}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Control-cycle watchdog: two channels (as simulated)'
-function: {uid: SF-WATCHDOG, fingerprint: h1lxBtuME8e0Fcblzi4aJJnYzyEfg_5Ov_z7Xy6Lm0o}
+function: {uid: SF-WATCHDOG, fingerprint: MbEwmCp5tctbD3KvTsm04P54XLj2cTYRoXwBMw-mmZQ}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

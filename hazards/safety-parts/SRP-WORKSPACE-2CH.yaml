@@ -4,7 +4,7 @@ revision: 2
 status: draft
 active: true
 title: 'Workspace keep-in box: two channels (as simulated)'
-function: {uid: SF-WORKSPACE, fingerprint: leln7RF8QNlFlDFQo3skOdWIEdhZYOlu8llLkZRe7YY}
+function: {uid: SF-WORKSPACE, fingerprint: Hn88JVgjWS2R9sPHy_gbjbR003kJaUA5P7h313dZmbc}
 architecture: two_channel
 implemented: true
 description: 'The two-channel mode (GuardConfig.channels=2), implemented in simulation by the plant

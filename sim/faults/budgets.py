@@ -88,8 +88,8 @@ def stopping(scheme: str, stop: Reaction, *, onset: float = 2.0) -> tuple[float,
     """Stopping time [s] and TCP distance [m] of a ``stop`` on the nominal task of ``scheme``."""
     from controllers.schemes import make_scheme
     from sim.faults import FaultSet
-    from sim.guarding import guard_monitors
     from sim.loop import simulate
+    from sim.monitor_set import monitor_set
     from sim.workspace import scheme_settings, setup
 
     plant, task = setup(scheme)
@@ -98,7 +98,8 @@ def stopping(scheme: str, stop: Reaction, *, onset: float = 2.0) -> tuple[float,
         StopInputMonitor(plant.inputs, StopInputConfig(stop=stop))
         if m.monitor_id == "stop_input"
         else m
-        for m in guard_monitors(plant.robot, inputs=plant.inputs)
+        for m in monitor_set(plant.robot, inputs=plant.inputs)
+        if m.monitor_id != "parameter_integrity"  # a stop other than the records' own
     ]
     config = GuardConfig(control_period=plant.control_period)
     guarded: Any = guard(

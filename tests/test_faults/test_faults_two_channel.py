@@ -18,8 +18,8 @@ import pytest
 from controllers.schemes import SCHEMES, make_scheme
 from monitors import SafeState, guard
 from sim.faults.scenarios import SCENARIOS, guarded_ok, run_scenario
-from sim.guarding import guard_monitors
 from sim.loop import simulate
+from sim.monitor_set import monitor_set
 from sim.plant import Plant
 from sim.task import make_task
 
@@ -59,7 +59,7 @@ def test_six_nominal_tasks_do_not_trip_the_monitoring_channel() -> None:
     for scheme in SCHEMES:
         task = make_task(scheme)
         plant.reset(task.q0)
-        g = guard(make_scheme(scheme, robot), guard_monitors(robot, channels=2),
+        g = guard(make_scheme(scheme, robot), monitor_set(robot, channels=2),
                   kinematics=robot, actuators=plant, channels=2)  # fmt: skip
         trace = simulate(plant, g, task, task.nominal_duration)
         assert g.events == [], (scheme, g.events[:3])

@@ -34,6 +34,7 @@ C5 = {
     # the two-channel mode's channel checks
     "encoder_cross": "SF-ENCODER-CROSS", "force_cross": "SF-FORCE-CROSS",
     "drive_feedback": "SF-DRIVE-FEEDBACK",
+    "parameter_integrity": "SF-PARAM-INTEGRITY",
 }  # fmt: skip
 # Fault kinds the fault-injection layer offers.
 SIMULATED = {
@@ -42,6 +43,7 @@ SIMULATED = {
     "torque_runaway", "comm_delay", "packet_loss", "reference_freeze", "wall_shift",
     "wall_removed", "obstacle", "payload", "stop_demand", "presence", "encoder2_offset",
     "torque_sensor_bias", "sto_stuck", "brake_not_holding", "controller_hang", "power_loss",
+    "config_tamper",
 }  # fmt: skip
 
 
@@ -225,7 +227,7 @@ def test_trees_compute_and_agree_with_the_fta_engine(records: RecordSet) -> None
 
 def test_fault_kinds_agree_with_the_fault_injection_layer(records: RecordSet) -> None:
     faults = pytest.importorskip("sim.faults")
-    registry = set(faults.FAULT_KINDS)
+    registry = set(faults.FAULT_KINDS) | set(faults.CONFIGURATION_KINDS)
     assert records.analysis is not None
     assert set(records.analysis.fault_kinds) == registry
     named = {k for r in (*records.hazards, *records.hazop_entries, *records.fmea_entries)
@@ -239,7 +241,7 @@ def test_monitor_ids_agree_with_the_monitors_package(records: RecordSet) -> None
     found: dict[str, str] = {}
     for name in ("error_bounds", "finite", "force", "limits", "sensor", "singularity", "speed",
                  "watchdog", "workspace", "stop_input", "reduced_speed", "cross_encoder",
-                 "cross_force", "drive_feedback"):  # fmt: skip
+                 "cross_force", "drive_feedback", "integrity"):  # fmt: skip
         module = importlib.import_module(f"monitors.{name}")
         for obj in vars(module).values():
             if (

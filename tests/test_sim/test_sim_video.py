@@ -103,15 +103,15 @@ def test_guard_states_follow_the_guarded_controller() -> None:
 def guarded_run() -> tuple[Any, Trace, GuardStates]:
     from controllers.schemes.factory import make_scheme
     from monitors import guard
-    from sim.guarding import guard_monitors
     from sim.loop import simulate
+    from sim.monitor_set import monitor_set
     from sim.workspace import scheme_settings, setup
 
     plant, task = setup("modified-hybrid")
     controller = make_scheme("modified-hybrid", plant.robot, **scheme_settings(task))
     guarded = guard(
         controller,
-        guard_monitors(plant.robot),
+        monitor_set(plant.robot),
         kinematics=plant.robot,
         control_period=plant.control_period,
     )

@@ -1,9 +1,10 @@
 """Runtime and analysis agree on ids, every way round (checked here, never imported by safety).
 
-(the default set, and the two-channel mode's channel checks)
+(the records' set, and the two-channel mode's channel checks)
 
-* every active safety-function record names a monitor of the default set, and that monitor
-  declares the record's uid as the safety function it implements;
+* every active safety-function record names a monitor of the set built from the records
+  (:func:`sim.monitor_set.monitor_set`, with ``channels=2`` for the channel checks), and that
+  monitor declares the record's uid as the safety function it implements;
 * every monitor of the default set declares a safety function that has an active record, and
   that record names the monitor back;
 * ``analysis.yaml`` lists exactly the monitors of the default set;
@@ -18,10 +19,9 @@ from pathlib import Path
 import pytest
 
 from controllers import Puma560
-from monitors import default_monitors
-from monitors.two_channel import channel_monitors
 from safety import store
 from safety.trace import load_view
+from sim.monitor_set import monitor_set
 
 
 @pytest.fixture(scope="module")
@@ -31,12 +31,8 @@ def records() -> store.RecordSet:
 
 @pytest.fixture(scope="module")
 def declared() -> dict[str, str]:
-    """The guard's monitors: the default set and the two-channel mode's channel checks."""
-    robot = Puma560()
-    return {
-        m.monitor_id: m.safety_function_id
-        for m in (*default_monitors(robot), *channel_monitors(robot))
-    }
+    """The guard's monitors: the records' set with the two-channel mode's channel checks."""
+    return {m.monitor_id: m.safety_function_id for m in monitor_set(Puma560(), channels=2)}
 
 
 def test_every_safety_function_names_a_monitor_that_names_it_back(
