@@ -19,13 +19,10 @@
   same interval on Baobab1 (exact value known) as a check.
 
 * ``--cut-sets``: the minimal cut sets of edf9204, edfpa14b and cea9601 at limit orders 20
-  and 4, and of Baobab1 at 20, as ``forceguard fta analyze`` computes them by default (every
-  set counted on the ZDD, the 20 most probable listed), one fresh subprocess each: the
-  cut-set step's time [s], the whole analysis, the CPU time after the BDD (the wall time on
-  a loaded machine overstates it), the count, the peak resident memory and the load; beside
-  them, in the same run, faultree's ``minimal_cut_sets`` on the same tree and limit (its time
-  or its refusal), and SCRAM 0.16.2's products time (:data:`SCRAM_PRODUCTS_S`, quoted with
-  :data:`SCRAM_SOURCE`: SCRAM is not installable here).
+  and 4, as ``forceguard fta analyze`` computes them by default (every set counted on the
+  ZDD, the 20 most probable listed), one fresh subprocess each: the cut-set step's time [s],
+  the whole analysis, the count, and the peak resident memory, beside SCRAM 0.16.2's
+  products time (:data:`SCRAM_PRODUCTS_S`, quoted: SCRAM is not installable here).
 
 The benchmark folder is ``../shared/fta-bench`` next to the repository or
 ``$FORCEGUARD_FTA_BENCH``. Timings on a shared 2-core machine are noisy: compare the ratios.
@@ -35,7 +32,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import statistics
 import subprocess
@@ -144,10 +140,10 @@ print(json.dumps({'seconds': time.perf_counter() - t, 'probability': r.probabili
 """
 
 
-def subprocess_json(script: str, *args: str, timeout: float) -> dict[str, Any] | None:
+def subprocess_json(script: str, arg: str, timeout: float) -> dict[str, Any] | None:
     try:
         out = subprocess.run(
-            [sys.executable, "-c", script, *args],
+            [sys.executable, "-c", script, arg],
             capture_output=True,
             text=True,
             timeout=timeout,
@@ -183,68 +179,32 @@ def bounds_report(seconds: list[float]) -> dict[str, Any]:
 SCRAM_PRODUCTS_S = {"edf9204": 2.5, "edfpa14b": 3.6, "cea9601": 64.7}
 #: Counts SCRAM 0.16.2 gives at limit order 20 (the same source).
 SCRAM_COUNTS = {"edf9204": 32_580_630, "edfpa14b": 105_955_422, "cea9601": 130_281_976}
-SCRAM_SOURCE = "SCRAM 0.16.2 built from source, 2-core machine (quoted, not re-measured)"
-#: The trees of ``--cut-sets`` (Aralia file stems) and their limit orders.
-CUT_SET_TREES = {"edf9204": (20, 4), "edfpa14b": (20, 4), "cea9601": (20, 4), "baobab1": (20,)}
 
 CUTSET_SCRIPT = r"""
-import json, os, resource, sys, time
+import json, resource, sys, time
 from safety.fta import analyze, read_mef
-from safety.fta.analysis import prepare
 path, limit = sys.argv[1].rsplit("::", 1)
 m = read_mef([path])
 t0 = time.perf_counter()
-prep = prepare(m)
-t1, c1 = time.perf_counter(), time.process_time()
-r = analyze(m, limit_order=int(limit), prepared=prep)
-t2, c2 = time.perf_counter(), time.process_time()
+r = analyze(m, limit_order=int(limit))
+t1 = time.perf_counter()
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-print(json.dumps({"seconds": t2 - t0, "cut_sets_s": r.statistics["time_s"]["cut_sets"],
-                  "after_bdd_s": t2 - t1, "after_bdd_cpu_s": c2 - c1,
+print(json.dumps({"seconds": t1 - t0, "cut_sets_s": r.statistics["time_s"]["cut_sets"],
                   "mcs_count": r.mcs_count, "zdd_nodes": r.statistics["zdd_nodes"],
-                  "peak_rss_mib": peak, "load": os.getloadavg()[0]}))
-"""
-
-FAULTREE_SCRIPT = r"""
-import json, sys, time
-sys.path.insert(0, sys.argv[2])
-import faultree
-from bench_fta import to_faultree
-path, limit = sys.argv[1].rsplit("::", 1)
-tree = to_faultree([path])
-if tree is None:
-    print(json.dumps({"refused": "not a coherent AND/OR/k-of-n tree"}))
-    raise SystemExit(0)
-t = time.perf_counter()
-try:
-    out = faultree.minimal_cut_sets(tree, max_order=int(limit))
-    got = {k: v for k, v in out.items() if isinstance(v, (bool, int, float, str))}
-    got["sets"] = len(out.get("cut_sets", out.get("cutsets", [])))
-except ValueError as exc:
-    got = {"refused": str(exc)}
-got["seconds"] = time.perf_counter() - t
-print(json.dumps(got))
+                  "peak_rss_mib": peak, "load": __import__("os").getloadavg()[0]}))
 """
 
 
-def cut_set_report(timeout: float, with_faultree: bool) -> dict[str, Any]:
-    """The cut-set step per tree and limit order, each in a fresh subprocess.
-
-    Beside it, in the same run, faultree's ``minimal_cut_sets`` on the same tree and limit
-    (its time, or its refusal) when faultree is installed.
-    """
+def cut_set_report(timeout: float) -> dict[str, Any]:
+    """The cut-set step per tree and limit order, each in a fresh subprocess."""
     out: dict[str, Any] = {}
-    for tree, limits in CUT_SET_TREES.items():
+    for tree in SCRAM_PRODUCTS_S:
         path = str(BENCH / "input" / "Aralia" / f"{tree}.xml")
-        for limit in limits:
-            got = subprocess_json(CUTSET_SCRIPT, f"{path}::{limit}", timeout=timeout)
-            if got is not None and limit == 20 and tree in SCRAM_PRODUCTS_S:
+        for limit in (20, 4):
+            got = subprocess_json(CUTSET_SCRIPT, f"{path}::{limit}", timeout)
+            if got is not None and limit == 20:
                 got["scram_products_s"] = SCRAM_PRODUCTS_S[tree]
                 got["count_equals_scram"] = got["mcs_count"] == SCRAM_COUNTS[tree]
-            if got is not None and with_faultree:
-                arg, here = f"{path}::{limit}", str(REPO / "benchmarks")
-                ft = subprocess_json(FAULTREE_SCRIPT, arg, here, timeout=timeout)
-                got["faultree"] = ft or {"refused": f"no answer in {timeout:g} s"}
             out[f"{tree}_L{limit}"] = got
     return out
 
@@ -290,12 +250,12 @@ def main() -> int:
             entry["faultree_probability"] = theirs_runs[-1][1]
             entry["speedup"] = entry["faultree_median_s"] / entry["ours_median_s"]
         report["trees"][name] = entry
-    cea = subprocess_json(CEA_SCRIPT, str(BENCH), timeout=600)
+    cea = subprocess_json(CEA_SCRIPT, str(BENCH), 600)
     report["CEA9601_L4"] = cea
     if args.aralia:
         per: dict[str, Any] = {}
         for f in sorted((BENCH / "input" / "Aralia").glob("*.xml")):
-            per[f.stem] = subprocess_json(ARALIA_SCRIPT, str(f), timeout=args.aralia_timeout)
+            per[f.stem] = subprocess_json(ARALIA_SCRIPT, str(f), args.aralia_timeout)
         done = {k: v for k, v in per.items() if v}
         slowest = max(done, key=lambda k: done[k]["seconds"]) if done else None
         report["aralia"] = {
@@ -307,13 +267,12 @@ def main() -> int:
             "slowest_s": done[slowest]["seconds"] if slowest else None,
         }
     if args.cut_sets:
-        report["cut_sets"] = cut_set_report(args.aralia_timeout, have_faultree)
-        report["scram_source"] = SCRAM_SOURCE
+        report["cut_sets"] = cut_set_report(args.aralia_timeout)
     if args.bounds:
         report["bounds"] = bounds_report([float(x) for x in args.bounds.split(",")])
     if args.wmc:
         nus = str(BENCH / "input" / "Aralia" / "nus9601.xml")
-        report["nus9601_wmc"] = subprocess_json(WMC_SCRIPT, nus, timeout=4 * 3600)
+        report["nus9601_wmc"] = subprocess_json(WMC_SCRIPT, nus, 4 * 3600)
     if args.json:
         print(json.dumps(report, indent=2))
         return 0
@@ -330,17 +289,11 @@ def main() -> int:
             print(f"cut sets {name:<14} did not finish")
             continue
         scram = f"  | SCRAM {c['scram_products_s']:g} s" if "scram_products_s" in c else ""
-        ft = c.get("faultree")
-        if ft is not None:
-            said = ft.get("refused", f"{ft.get('sets', '?')} sets")
-            scram += f"  | faultree {ft.get('seconds', math.nan):.2f} s: {said}"
         print(
-            f"cut sets {name:<14} {c['cut_sets_s']:.2f} s (analysis {c['seconds']:.2f} s,"
-            f" CPU after the BDD {c['after_bdd_cpu_s']:.2f} s)  MCS={c['mcs_count']}"
-            f"  peak RSS {c['peak_rss_mib']:.0f} MiB  load {c['load']:.1f}{scram}"
+            f"cut sets {name:<14} {c['cut_sets_s']:.2f} s (analysis {c['seconds']:.2f} s)"
+            f"  MCS={c['mcs_count']}  peak RSS {c['peak_rss_mib']:.0f} MiB"
+            f"  load {c['load']:.1f}{scram}"
         )
-    if "scram_source" in report:
-        print(f"SCRAM figures: {report['scram_source']}")
     for name, rows in report.get("bounds", {}).items():
         for r in rows:
             print(

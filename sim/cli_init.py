@@ -51,7 +51,12 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("dir", metavar="DIR", help="the new records folder (absent or empty)")
     p.add_argument("--robot", default="puma560", help="built-in arm (default puma560)")
-    p.add_argument("--task", default="paper-circle", help="task name (default paper-circle)")
+    p.add_argument(
+        "--task",
+        default="paper-circle",
+        metavar="NAME|FILE",
+        help="a built-in task (forceguard tasks) or a task file (default paper-circle)",
+    )
     p.set_defaults(func=handle)
 
 

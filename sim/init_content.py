@@ -84,7 +84,7 @@ HAZARDS: tuple[GenericHazard, ...] = (
         "The contact force rises above the permissible force while a person touches the part",
         ("Surface closer than planned or moving into the tool", "Force sensor reading low"),
         ("wall_shift", "force_gain"),
-        ("SF-CONTACT-FORCE", "SF-FORCE-RATE", "SF-SENSOR-SANITY"),
+        ("SF-CONTACT-FORCE", "SF-FORCE-RATE", "SF-SENSOR-SANITY", "SF-FORCE-CROSS"),
         "The guarded controller shall stop the arm before the true contact force exceeds the "
         "contact-force limit plus its tolerance (the task presses {force:g} N).",
         "wall_shift",
@@ -107,7 +107,14 @@ HAZARDS: tuple[GenericHazard, ...] = (
         "The arm moves faster than the speed limits while a person is near it",
         ("A drive adds a runaway torque", "An encoder offset"),
         ("torque_runaway", "encoder_offset"),
-        ("SF-TCP-SPEED", "SF-JOINT-SPEED", "SF-ELBOW-SPEED", "SF-TORQUE-LIMIT"),
+        (
+            "SF-TCP-SPEED",
+            "SF-JOINT-SPEED",
+            "SF-ELBOW-SPEED",
+            "SF-TORQUE-LIMIT",
+            "SF-ENCODER-CROSS",
+            "SF-DRIVE-FEEDBACK",
+        ),
         "The guarded controller shall stop the arm before the tool, elbow or joint speeds "
         "exceed their limits plus tolerance.",
         "torque_runaway",
@@ -145,6 +152,18 @@ HAZARDS: tuple[GenericHazard, ...] = (
         "The guarded controller shall stop the arm on any non-finite input or after the "
         "tolerated number of missed control cycles.",
         "packet_loss",
+    ),
+    GenericHazard(
+        "presence",
+        "A person in the working area during a stop or at full speed",
+        "Impact or crushing of a person who entered the cell.",
+        "The arm restarts after a protective stop without a reset, or moves above the reduced "
+        "speed while a person is present",
+        ("Guard door opened and closed", "A person enters during the task"),
+        ("stop_demand", "presence"),
+        ("SF-STOP-INPUT", "SF-REDUCED-SPEED"),
+        "The guarded controller shall stop on the protective-stop input and stay stopped until "
+        "an explicit reset, and keep the tool at the reduced speed while a person is present.",
     ),
     GenericHazard(
         "config",

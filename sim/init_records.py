@@ -65,25 +65,48 @@ class CellTask:
 
 
 def resolve_task(spec: str, robot: Robot) -> CellTask:
-    """The task ``spec`` names (a built-in task's name), placed for ``robot``.
+    """The task ``spec`` names (a built-in task's name or a task file), placed for ``robot``.
 
-    This is the one place ``forceguard init`` looks a task up.
+    This is the one place ``forceguard init`` looks a task up: ``paper-circle`` is the paper's
+    circle placed in the arm's reach; any other name or file is read by
+    :func:`sim.tasks.load_task`.
 
     Raises:
-        ConfigError: An unknown task name (the message lists the valid ones).
+        ConfigError: An unknown task name or a task file that does not load (the message lists
+            the built-in names or names the file's field).
     """
     from sim.task import make_task
 
-    if spec != "paper-circle":
-        raise ConfigError("--task", spec, "unknown task; valid: paper-circle")
-    task = make_task("hybrid", robot=robot)
-    return CellTask(
-        "paper-circle",
-        f"pressing a tool tip with {task.force:g} N on a rigid plane at x = {task.wall_x:.3f} m "
-        f"(normal to base X) while drawing a {task.diameter:g} m circle centred at "
-        f"(y, z) = ({task.center[0]:.3f}, {task.center[1]:.3f}) m, with approach and retract",
-        float(task.force),
+    if spec == "paper-circle":
+        task = make_task("hybrid", robot=robot)
+        return CellTask(
+            "paper-circle",
+            f"pressing a tool tip with {task.force:g} N on a rigid plane at x = "
+            f"{task.wall_x:.3f} m (normal to base X) while drawing a {task.diameter:g} m circle "
+            f"centred at (y, z) = ({task.center[0]:.3f}, {task.center[1]:.3f}) m, with approach "
+            "and retract",
+            float(task.force),
+        )
+    from sim.errors import SimError
+    from sim.tasks import load_task
+    from sim.tasks.spec import ConstantForce, RampForce
+
+    try:
+        loaded = load_task(spec)
+    except SimError as exc:
+        raise ConfigError("--task", spec, str(exc)) from None
+    t = loaded.spec
+    f = t.force
+    force = (
+        f.force
+        if isinstance(f, ConstantForce)
+        else max(f.start, f.end)
+        if isinstance(f, RampForce)
+        else max(s.force for s in f.segments)
     )
+    kind = type(t.surface).__name__.lower()
+    description = t.description or f"a {type(t.path).__name__.lower()} path on a {kind}"
+    return CellTask(t.name, f"{description} (largest force {force:g} N)", float(force))
 
 
 def _write(path: Path, data: dict[str, Any]) -> None:

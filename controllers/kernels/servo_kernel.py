@@ -230,7 +230,7 @@ def solve_ik(
     c = prm[int(prm[P_IK]) :]
     pose = np.zeros((4, 4))
     pose[3, 3] = 1.0
-    buf = np.empty((9, 7))
+    buf = np.zeros((9, 7))  # rows a branch does not reach keep flag 0 (column 6)
     if kind == IK_UR:  # noqa: SIM108 (compiled: two solvers are two types, one call each)
         status = _UR_NEAR(c, R, p, q, pose, buf)
     else:

@@ -213,7 +213,7 @@ def analyze(
     unity = zdd.has_empty(root)  # the empty product: the top event always occurs
     p_or_one = p_level if p_level is not None else np.ones(nlev)
     with steps.step("counting and ranking the cut sets"):
-        summary = summarise(zdd, root, p_or_one, names, cutoff, top_cut_sets)
+        summary = summarise(zdd, root, p_or_one, nlev, cutoff, top_cut_sets)
     by_order = list(summary.by_order)
     while len(by_order) > 1 and by_order[-1] == 0:
         by_order.pop()
@@ -231,10 +231,9 @@ def analyze(
     if prime_implicants:
         extra, imp = _prime_implicants(model, limit_order, top_cut_sets, p_var is not None, imp)
     t5 = time.perf_counter()
-    cut_sets = (
-        summary.listed
-        if p_level is not None
-        else tuple((labels, None) for labels, _ in summary.listed)
+    name_of = names.__getitem__
+    cut_sets = tuple(
+        (tuple(map(name_of, s)), (q if p_level is not None else None)) for s, q in summary.listed
     )
     has_p = p_level is not None
     log_mcub = summary.log_mcub_complement

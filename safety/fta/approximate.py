@@ -231,17 +231,17 @@ def approximate(
     _, graph, p = event_graph(model)
     fams = _Families(graph, limit_order)
     root = (BASE if graph.top else EMPTY) if isinstance(graph.top, bool) else fams.fam(graph.top)
-    names = graph.var_names
-    got = summarise(fams.z, root, np.asarray(p, dtype=float), names, cutoff, top_cut_sets)
+    got = summarise(fams.z, root, np.asarray(p, dtype=float), graph.nv, cutoff, top_cut_sets)
     by_order = list(got.by_order) + [0] * (limit_order + 1 - len(got.by_order))
     log_mcub = got.log_mcub_complement
+    names = graph.var_names
     return Approximation(
         top_event=model.top,
         probability_rare_event=min(1.0, got.rare_event),
         probability_mcub=-math.expm1(log_mcub) if log_mcub > -math.inf else 1.0,
         mcs_count=got.count,
         mcs_by_order=tuple(by_order[1:]),
-        cut_sets=got.listed,
+        cut_sets=tuple((tuple(names[v] for v in s), q) for s, q in got.listed),
         truncation={
             "limit_order": limit_order,
             "cutoff": cutoff,

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,7 +30,7 @@ from numpy.typing import NDArray
 
 from safety.fta.errors import AnalysisError
 from safety.fta.zdd import Zdd
-from safety.fta.zdd_table import BASE, EMPTY, HI, LO, VAR, Tables
+from safety.fta.zdd_table import BASE, EMPTY, Tables
 
 F64 = NDArray[np.float64]
 I64 = NDArray[np.int64]
@@ -46,7 +45,7 @@ COUNT_LIMIT = 2.0**62
 
 @njit(cache=True)
 def _reach(Z: Tables, root: int) -> NDArray[np.bool_]:
-    hi, lo = Z[0][:, HI], Z[0][:, LO]
+    hi, lo = Z[1], Z[2]
     seen = np.zeros(max(root, BASE) + 1, dtype=np.bool_)
     seen[root] = True
     for a in range(root, BASE, -1):
@@ -60,7 +59,7 @@ def _reach(Z: Tables, root: int) -> NDArray[np.bool_]:
 def max_order(Z: Tables, root: int) -> int:
     """The largest set size in the family (−1 for the empty family)."""
     seen = _reach(Z, root)
-    hi, lo = Z[0][:, HI], Z[0][:, LO]
+    hi, lo = Z[1], Z[2]
     m = np.full(len(seen), -1, dtype=np.int64)
     m[BASE] = 0
     for a in range(BASE + 1, len(seen)):
@@ -74,7 +73,7 @@ def max_order(Z: Tables, root: int) -> int:
 def count_by_order(Z: Tables, root: int, width: int) -> tuple[I64, float]:
     """Sets of each order 0..width−1, and their total as a float (to detect overflow)."""
     seen = _reach(Z, root)
-    hi, lo = Z[0][:, HI], Z[0][:, LO]
+    hi, lo = Z[1], Z[2]
     n = len(seen)
     slot = np.full(n, -1, dtype=np.int64)
     k = 0
@@ -101,7 +100,7 @@ def count_by_order(Z: Tables, root: int, width: int) -> tuple[I64, float]:
 def weighted_sum(Z: Tables, root: int, p: F64) -> float:
     """Σ over the sets of Π p[v] (the rare-event sum, uncapped)."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
+    var, hi, lo = Z[0], Z[1], Z[2]
     w = np.zeros(len(seen))
     w[BASE] = 1.0
     for a in range(BASE + 1, len(seen)):
@@ -114,7 +113,7 @@ def weighted_sum(Z: Tables, root: int, p: F64) -> float:
 def best_below(Z: Tables, root: int, p: F64) -> F64:
     """Per node: the largest product of p over its sets (−1 for the empty family)."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
+    var, hi, lo = Z[0], Z[1], Z[2]
     q = np.full(len(seen), -1.0)
     q[BASE] = 1.0
     for a in range(BASE + 1, len(seen)):
@@ -128,7 +127,7 @@ def best_below(Z: Tables, root: int, p: F64) -> F64:
 def occurrences(Z: Tables, root: int, p: F64, nlev: int) -> tuple[I64, F64]:
     """Per level: sets containing it, and Σ over those sets of the product of the others' p."""
     seen = _reach(Z, root)
-    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
+    var, hi, lo = Z[0], Z[1], Z[2]
     n = len(seen)
     cnt = np.zeros(n, dtype=np.int64)
     w = np.zeros(n)
@@ -175,7 +174,7 @@ def scan(
         level of the others' product, then — when ``out`` is not empty — the levels of the
         sets visited back to back in ``out`` with the end offset of each set, and their P).
     """
-    var, hi, lo = Z[0][:, VAR], Z[0][:, HI], Z[0][:, LO]
+    var, hi, lo = Z[0], Z[1], Z[2]
     by_order = np.zeros(width, dtype=np.int64)
     occ = np.zeros(nlev, dtype=np.int64)
     on = np.zeros(nlev)
@@ -246,7 +245,7 @@ class Summary:
         dropped: Sets below the cutoff (not counted).
         rare_event: Σ P over the sets counted (uncapped), or ``None`` without probabilities.
         log_mcub_complement: log Π (1 − P) over the sets counted.
-        listed: The sets listed: (labels of their levels, P), most probable first.
+        listed: The sets listed: (levels, P), most probable first.
         occurrence: Per level, the sets counted that hold it.
         others: Per level, Σ over those sets of the product of their other events' P.
     """
@@ -256,20 +255,14 @@ class Summary:
     dropped: int
     rare_event: float
     log_mcub_complement: float
-    listed: tuple[tuple[tuple[str, ...], float], ...]
+    listed: tuple[tuple[tuple[int, ...], float], ...]
     occurrence: I64
     others: F64
 
 
-def summarise(
-    zdd: Zdd, root: int, p: F64, names: Sequence[str], cutoff: float, listed: int
-) -> Summary:
-    """Count, sum and list the sets of ``root`` (all of them when ``listed`` is 0).
-
-    ``names`` labels each level (variable); the listed sets hold those labels.
-    """
+def summarise(zdd: Zdd, root: int, p: F64, nlev: int, cutoff: float, listed: int) -> Summary:
+    """Count, sum and list the sets of ``root`` (all of them when ``listed`` is 0)."""
     Z = zdd.tables
-    nlev = len(names)
     width = max_order(Z, root) + 1
     if width <= 0:
         return Summary(0, (), 0, 0.0, 0.0, (), np.zeros(nlev, np.int64), np.zeros(nlev))
@@ -284,10 +277,17 @@ def summarise(
             Z, root, p, best, cutoff, nlev, width, out if listed == 0 else out[:0], 0
         )
         kept = int(by.sum())
+        shown: tuple[tuple[tuple[int, ...], float], ...] = ()
         if listed == 0:
-            shown = _label_sorted(out, ends, qs, width, names)
+            starts = np.concatenate(([0], ends))[:-1]
+            sets = [
+                (tuple(out[s:e].tolist()), float(q))
+                for s, e, q in zip(starts, ends, qs, strict=True)
+            ]
+            sets.sort(key=lambda t: (-t[1], len(t[0]), t[0]))
+            shown = tuple(sets)
         else:
-            shown = _label(top_sets(zdd, root, p, best, listed, cutoff), names)
+            shown = top_sets(zdd, root, p, best, listed, cutoff)
         return Summary(
             kept, tuple(by.tolist()), int(counts.sum()) - kept, re_sum, log_keep, shown, occ, on
         )
@@ -298,37 +298,10 @@ def summarise(
         0,
         weighted_sum(Z, root, p),
         _log_mcub_complement(zdd, root, p, best, nlev),
-        _label(top_sets(zdd, root, p, best, listed, 0.0), names),
+        top_sets(zdd, root, p, best, listed, 0.0),
         occ,
         on,
     )
-
-
-Listed = tuple[tuple[tuple[str, ...], float], ...]
-
-
-def _label(sets: tuple[tuple[tuple[int, ...], float], ...], names: Sequence[str]) -> Listed:
-    return tuple((tuple(names[v] for v in s), q) for s, q in sets)
-
-
-def _label_sorted(flat: I64, ends: I64, qs: F64, width: int, names: Sequence[str]) -> Listed:
-    """The sets stored back to back in ``flat`` (set i ends at ``ends[i]``), labelled.
-
-    They are sorted most probable first, then by order and levels, by one numpy sort.
-    """
-    n = len(ends)
-    starts = np.zeros(n, dtype=np.int64)
-    starts[1:] = ends[:-1]
-    lens = ends - starts
-    # the levels of each set as a row (padded): among sets of one order, lexicographic order
-    rows = np.full((n, max(width, 1)), -1, dtype=np.int64)
-    row_of = np.repeat(np.arange(n), lens)
-    rows[row_of, np.arange(len(row_of)) - starts[row_of]] = flat[: len(row_of)]
-    keys = [rows[:, j] for j in range(rows.shape[1] - 1, -1, -1)]
-    order = np.lexsort([*keys, lens, -qs])
-    label = np.asarray(names, dtype=object)[flat[: len(row_of)]].tolist()
-    pieces = map(label.__getitem__, map(slice, starts[order].tolist(), ends[order].tolist()))
-    return tuple(zip(map(tuple, pieces), qs[order].tolist(), strict=True))
 
 
 def _log_mcub_complement(zdd: Zdd, root: int, p: F64, best: F64, nlev: int) -> float:

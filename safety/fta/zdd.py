@@ -35,18 +35,12 @@ from safety.fta import zdd_ops as ops
 from safety.fta.zdd_table import (
     BASE,
     EMPTY,
-    HI,
-    LO,
     MAX_LIMIT,
     N_USED,
-    ORD,
-    ORDER_CAP,
     TERMINAL_VAR,
-    VAR,
     Tables,
-    least,
+    has_empty,
     mk,
-    pack_orders,
 )
 
 I32 = NDArray[np.int32]
@@ -54,49 +48,51 @@ I64 = NDArray[np.int64]
 
 
 class Zdd:
-    """A ZDD manager: the node table, the unique table and the computed table.
+    """A ZDD manager: the node arrays, the unique table and the computed table.
 
     Args:
-        capacity: Initial number of nodes (the tables double when full).
+        capacity: Initial number of nodes (the arrays double when full).
     """
 
     def __init__(self, capacity: int = 1 << 16) -> None:
         self._gen = 0
-        cap = max(4, capacity)
-        self.node: I32 = np.empty((cap, 4), dtype=np.int32)
-        self.unique: I32 = np.full(2 * cap, -1, dtype=np.int32)
-        self.cache: I64 = np.full((1 << max(16, (cap - 1).bit_length()), 2), -1, dtype=np.int64)
-        self.meta: I64 = np.zeros(2, dtype=np.int64)
-        self.node[:2, VAR] = TERMINAL_VAR
-        self.node[:2, HI] = 0
-        self.node[:2, LO] = 0
-        self.node[EMPTY, ORD] = pack_orders(ORDER_CAP, -1)
-        self.node[BASE, ORD] = pack_orders(0, 0)
+        self._alloc(max(4, capacity))
+        self.var[:2] = TERMINAL_VAR
+        self.hi[:2] = 0
+        self.lo[:2] = 0
         self.meta[N_USED] = 2
-        self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(9))
+        self.empty[:2] = (0, 1)
+        self._no_bdd = tuple(np.zeros(1, np.int64) for _ in range(8))
 
-    @property
-    def var(self) -> I32:
-        """Per node: its variable (a view of the node table)."""
-        return self.node[:, VAR]
-
-    @property
-    def hi(self) -> I32:
-        """Per node: its then-child."""
-        return self.node[:, HI]
-
-    @property
-    def lo(self) -> I32:
-        """Per node: its else-child."""
-        return self.node[:, LO]
+    def _alloc(self, cap: int) -> None:
+        self.var: I32 = np.empty(cap, dtype=np.int32)
+        self.hi: I32 = np.empty(cap, dtype=np.int32)
+        self.lo: I32 = np.empty(cap, dtype=np.int32)
+        self.unique: I32 = np.full(2 * cap, -1, dtype=np.int32)
+        ccap = 1 << max(16, (cap - 1).bit_length())
+        self.key1: I64 = np.full(ccap, -1, dtype=np.int64)
+        self.key2: I64 = np.full(ccap, -1, dtype=np.int64)
+        self.value: I32 = np.zeros(ccap, dtype=np.int32)
+        self.meta: I64 = np.zeros(2, dtype=np.int64)
+        self.empty: NDArray[np.int8] = np.zeros(cap, dtype=np.int8)
 
     @property
     def tables(self) -> Tables:
         """The arrays the kernels take (:mod:`~safety.fta.zdd_table`)."""
-        return (self.node, self.unique, self.cache, self.meta)
+        return (
+            self.var,
+            self.hi,
+            self.lo,
+            self.unique,
+            self.key1,
+            self.key2,
+            self.value,
+            self.meta,
+            self.empty,
+        )
 
     def _store(self, Z: Tables) -> None:
-        self.node, self.unique, self.cache, _ = Z
+        self.var, self.hi, self.lo, self.unique, self.key1, self.key2, self.value, _, self.empty = Z
 
     def _run(self, op: int, f: int, g: int = 0, lim: int = 0, sub: I64 | None = None) -> int:
         params = sub if sub is not None else np.zeros(4, np.int64)
@@ -111,13 +107,15 @@ class Zdd:
 
     def var_set(self, v: int) -> int:
         """The family {{v}}."""
-        if self.meta[N_USED] + 2 > len(self.node):
-            self.node, self.unique = ops.grow(self.node, int(self.meta[N_USED]))
+        if self.meta[N_USED] + 2 > len(self.var):
+            self.var, self.hi, self.lo, self.unique, self.empty = ops.grow(
+                self.var, self.hi, self.lo, self.empty, int(self.meta[N_USED])
+            )
         return int(mk(self.tables, v, BASE, EMPTY))
 
     def has_empty(self, f: int) -> bool:
         """Whether ∅ ∈ f."""
-        return bool(least(self.node, f) == 0)
+        return bool(has_empty(self.tables, f))
 
     def union(self, f: int, g: int) -> int:
         """F ∪ g."""
@@ -141,7 +139,7 @@ class Zdd:
 
     def min_order(self, f: int) -> int:
         """Smallest set size in f (``MAX_LIMIT`` for the empty family)."""
-        return MAX_LIMIT if f == EMPTY else int(least(self.node, f))
+        return self._run(ops.MIN_ORDER, f)
 
     def substitute(self, f: int, proxy: int, g: int, limit: int) -> int:
         """Replace the variable ``proxy`` in the sets of f by each set of g (order ≤ limit)."""
@@ -156,11 +154,11 @@ class Zdd:
         lay = layers(bdd)
         w = np.asarray(weight, dtype=np.int64)
         most, pos, neg = order_bounds(lay, w)
-        lim = min(limit, MAX_LIMIT)
-        top = limit_bounds(lay, w, most, pos, neg, bdd.root, lim)
         empty_at = np.asarray(bdd.empty_at, dtype=np.int64)
-        B = (lay.level, lay.hi, lay.lo, empty_at, most, pos, neg, w, top)
-        r, Z = ops.apply(self.tables, B, np.zeros(4, np.int64), ops.MINSOL, bdd.root, 0, lim)
+        B = (lay.level, lay.hi, lay.lo, empty_at, most, pos, neg, w)
+        r, Z = ops.apply(
+            self.tables, B, np.zeros(4, np.int64), ops.MINSOL, bdd.root, 0, min(limit, MAX_LIMIT)
+        )
         self._store(Z)
         return int(r)
 
@@ -189,26 +187,4 @@ def order_bounds(lay: Any, w: I64) -> tuple[I64, I64, I64]:
     return most, pos, neg
 
 
-def limit_bounds(lay: Any, w: I64, most: I64, pos: I64, neg: I64, root: int, limit: int) -> I64:
-    """Per BDD edge, the largest order limit ``minsol`` is asked for it (−1: never).
-
-    A top-down pass over the levels with numpy that follows the recursion's own cuts. The
-    engine computes each edge once, at this limit, and gets any smaller limit by truncating
-    that family: the minimal solutions of order ≤ l are those of order ≤ L that are ≤ l.
-    """
-    top = np.full(2 * len(lay.level), -1, dtype=np.int64)
-    top[root] = limit
-    for grp in reversed(lay.groups):
-        wl = w[lay.level[grp]]
-        for c, least_c in ((0, pos), (1, neg)):
-            e = 2 * grp + c
-            lim = np.minimum(top[e], most[grp])
-            live = (lim > 0) & (least_c[grp] <= lim)
-            top[e[live]] = lim[live]
-            np.maximum.at(top, lay.lo[grp][live] ^ c, lim[live])
-            hi = live & (wl <= lim)
-            np.maximum.at(top, lay.hi[grp][hi] ^ c, (lim - wl)[hi])
-    return top
-
-
-__all__ = ["BASE", "EMPTY", "MAX_LIMIT", "Zdd", "limit_bounds", "order_bounds"]
+__all__ = ["BASE", "EMPTY", "MAX_LIMIT", "Zdd", "order_bounds"]

@@ -12,7 +12,7 @@ frames, so that neither Python's recursion limit nor the C stack bounds the dept
   ``ite(x, f1, f0)``: ``minsol(f0) ∪ x · without(minsol(f1), minsol(f0))``, with order bounds
   per BDD node that cut the recursion (:func:`safety.fta.zdd.order_bounds`);
 * ``product(f, g, L)``: {s ∪ t : s ∈ f, t ∈ g, |s ∪ t| ≤ L};
-* ``truncate(f, L)``;
+* ``truncate(f, L)``, ``min_order(f)``;
 * ``substitute(f, L)``: the sets of f with the proxy variable replaced by each set of g.
 
 A frame is ``(op, f, g, lim, stage, t, key)``: the operation, its operands, where it resumes
@@ -30,19 +30,14 @@ from numba import njit
 from safety.fta.zdd_table import (
     BASE,
     EMPTY,
-    HI,
-    LO,
+    MAX_LIMIT,
     N_USED,
-    ORDER_CAP,
-    VAR,
     Tables,
     cache_get,
     cache_key,
     cache_put,
-    least,
     make,
     mix,
-    most,
 )
 
 #: The engine's operation codes (the kind of a computed-table entry).
@@ -52,6 +47,7 @@ MINSOL = 3
 PRODUCT = 4
 SUBSTITUTE = 5
 TRUNCATE = 6
+MIN_ORDER = 7
 MINIMAL = 8
 _OP, _F, _G, _LIM, _STAGE, _T, _KEY = range(7)
 
@@ -62,13 +58,12 @@ def apply(
 ) -> tuple[int, Tables]:
     """Run one operation; return its result and the tables (new arrays if they grew).
 
-    ``B`` is the BDD of ``minsol`` (level, then, else, value on ∅, order bounds, weights,
-    the largest limit per edge),
+    ``B`` is the BDD of ``minsol`` (level, then, else, value on ∅, order bounds, weights),
     ``P`` the proxy level, its family, that family's least order and a cache tag of
     ``substitute``.
     """
-    node, unique, cache, meta = Z
-    level, bhi, blo, empty_at, bmost, least_pos, least_neg, weight, ltop = B
+    var, hi, lo, unique, key1, key2, value, meta, empty = Z
+    level, bhi, blo, empty_at, most, least_pos, least_neg, weight = B
     mkey = np.full(1 << 10 if op != MINSOL else 4 * _pow2(len(level)), -1, dtype=np.int64)
     mval = np.zeros(len(mkey), dtype=np.int32)
     mcount = 0
@@ -78,9 +73,9 @@ def apply(
     fr[b + _OP], fr[b + _F], fr[b + _G], fr[b + _LIM] = op, f, g, lim
     ret = EMPTY
     while b >= 0:
-        if meta[N_USED] + 2 > len(node):  # room for the node this step may make
-            node, unique = grow(node, meta[N_USED])
-            cache = regrow_cache(cache, 2 * len(cache))
+        if meta[N_USED] + 2 > len(var):  # room for the node this step may make
+            var, hi, lo, unique, empty = grow(var, hi, lo, empty, meta[N_USED])
+            key1, key2, value = regrow_cache(key1, key2, value, 2 * len(key1))
         o, f, g, lim, st = fr[b + _OP], fr[b + _F], fr[b + _G], fr[b + _LIM], fr[b + _STAGE]
         r = -1  # the frame's result, once known
         co, cf, cg, cl = 0, 0, 0, 0  # the call it makes (co > 0)
@@ -95,77 +90,79 @@ def apply(
                         f, g = g, f
                         fr[b + _F], fr[b + _G] = f, g
                     fr[b + _KEY] = cache_key(UNION, f, 0)
-                    r = cache_get(cache, fr[b + _KEY], g)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], g)
                     if r < 0:
-                        if node[f, VAR] < node[g, VAR]:
-                            fr[b + _STAGE], co, cf, cg = 1, UNION, node[f, LO], g
-                        elif node[g, VAR] < node[f, VAR]:
-                            fr[b + _STAGE], co, cf, cg = 2, UNION, f, node[g, LO]
+                        if var[f] < var[g]:
+                            fr[b + _STAGE], co, cf, cg = 1, UNION, lo[f], g
+                        elif var[g] < var[f]:
+                            fr[b + _STAGE], co, cf, cg = 2, UNION, f, lo[g]
                         else:
-                            fr[b + _STAGE], co, cf, cg = 3, UNION, node[f, HI], node[g, HI]
+                            fr[b + _STAGE], co, cf, cg = 3, UNION, hi[f], hi[g]
             elif st == 1:
-                r = make(node, unique, meta, node[f, VAR], node[f, HI], ret)
+                r = make(var, hi, lo, unique, meta, empty, var[f], hi[f], ret)
             elif st == 2:
-                r = make(node, unique, meta, node[g, VAR], node[g, HI], ret)
+                r = make(var, hi, lo, unique, meta, empty, var[g], hi[g], ret)
             elif st == 3:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 4, UNION, node[f, LO], node[g, LO]
+                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 4, UNION, lo[f], lo[g]
             else:
-                r = make(node, unique, meta, node[f, VAR], fr[b + _T], ret)
+                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
             if st > 0 and r >= 0:
-                cache_put(cache, meta, fr[b + _KEY], g, r)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == WITHOUT:
             if st == 0:
-                while node[g, VAR] < node[f, VAR]:  # g's first variables are in no set of f
-                    g = node[g, LO]
+                while var[g] < var[f]:  # g's variables before f's top are in none of its sets
+                    g = lo[g]
                 fr[b + _G] = g
-                if g == EMPTY or least(node, g) > most(node, f):  # g's sets all longer
+                if g == EMPTY or f == EMPTY:
                     r = f
-                elif least(node, g) == 0 or f == g:  # ∅ ∈ g, or every set of f includes itself
+                elif empty[g]:
                     r = EMPTY
+                elif f == BASE:
+                    r = BASE
                 else:
                     fr[b + _KEY] = cache_key(WITHOUT, f, 0)
-                    r = cache_get(cache, fr[b + _KEY], g)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], g)
                     if r < 0:
-                        if node[f, VAR] < node[g, VAR]:
-                            fr[b + _STAGE], co, cf, cg = 1, WITHOUT, node[f, HI], g
+                        if var[f] < var[g]:
+                            fr[b + _STAGE], co, cf, cg = 1, WITHOUT, hi[f], g
                         else:
-                            fr[b + _STAGE], co, cf, cg = 3, WITHOUT, node[f, HI], node[g, HI]
+                            fr[b + _STAGE], co, cf, cg = 3, WITHOUT, hi[f], hi[g]
             elif st == 1:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 2, WITHOUT, node[f, LO], g
+                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 2, WITHOUT, lo[f], g
             elif st == 3:
-                fr[b + _STAGE], co, cf, cg = 4, WITHOUT, ret, node[g, LO]
+                fr[b + _STAGE], co, cf, cg = 4, WITHOUT, ret, lo[g]
             elif st == 4:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 5, WITHOUT, node[f, LO], node[g, LO]
+                fr[b + _T], fr[b + _STAGE], co, cf, cg = ret, 5, WITHOUT, lo[f], lo[g]
             else:  # 2, 5
-                r = make(node, unique, meta, node[f, VAR], fr[b + _T], ret)
-                cache_put(cache, meta, fr[b + _KEY], g, r)
+                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == MINIMAL:
             if st == 0:
                 if f <= BASE:
                     r = f
                 else:
                     fr[b + _KEY] = cache_key(MINIMAL, f, 0)
-                    r = cache_get(cache, fr[b + _KEY], 0)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], 0)
                     if r < 0:
-                        fr[b + _STAGE], co, cf = 1, MINIMAL, node[f, LO]
+                        fr[b + _STAGE], co, cf = 1, MINIMAL, lo[f]
             elif st == 1:
-                fr[b + _T], fr[b + _STAGE], co, cf = ret, 2, MINIMAL, node[f, HI]
+                fr[b + _T], fr[b + _STAGE], co, cf = ret, 2, MINIMAL, hi[f]
             elif st == 2:
                 fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]
             else:
-                r = make(node, unique, meta, node[f, VAR], ret, fr[b + _T])
-                cache_put(cache, meta, fr[b + _KEY], 0, r)
+                r = make(var, hi, lo, unique, meta, empty, var[f], ret, fr[b + _T])
+                cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
         elif o == MINSOL:
-            u, c = f >> 1, f & 1
+            node, c = f >> 1, f & 1
             if st == 0:
-                if u == 0:
+                if node == 0:
                     r = EMPTY if c else BASE
                 elif lim == 0:  # only the empty set can remain
-                    r = BASE if empty_at[u] ^ c else EMPTY
-                elif (least_neg[u] if c else least_pos[u]) > lim:  # none short enough
+                    r = BASE if empty_at[node] ^ c else EMPTY
+                elif (least_neg[node] if c else least_pos[node]) > lim:  # none short enough
                     r = EMPTY
                 else:
-                    lim = min(lim, bmost[u])
+                    lim = min(lim, most[node])
                     fr[b + _LIM] = lim
                     key = cache_key(MINSOL, f, lim)
                     fr[b + _KEY] = key
@@ -176,25 +173,19 @@ def apply(
                             r = mval[i]
                             break
                         i = (i + 1) & mask
-                    if r < 0 and lim < ltop[f]:  # truncate the family of the largest limit
-                        fr[b + _STAGE], co, cf, cl = 4, MINSOL, f, ltop[f]
-                    elif r < 0:
-                        fr[b + _STAGE], co, cf, cl = 1, MINSOL, blo[u] ^ c, lim
-            elif st == 4:
-                fr[b + _STAGE], co, cf, cl = 5, TRUNCATE, ret, lim
-            elif st == 5:
-                r = ret
+                    if r < 0:
+                        fr[b + _STAGE], co, cf, cl = 1, MINSOL, blo[node] ^ c, lim
             elif st == 1:
                 fr[b + _T] = ret
-                w = weight[level[u]]
+                w = weight[level[node]]
                 if w <= lim:
-                    fr[b + _STAGE], co, cf, cl = 2, MINSOL, bhi[u] ^ c, lim - w
+                    fr[b + _STAGE], co, cf, cl = 2, MINSOL, bhi[node] ^ c, lim - w
                 else:
                     r = ret
             elif st == 2:
                 fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]
             else:
-                r = make(node, unique, meta, level[u], ret, fr[b + _T])
+                r = make(var, hi, lo, unique, meta, empty, level[node], ret, fr[b + _T])
             if st > 0 and r >= 0:  # the memo is exact: a lost entry would repeat a sub-BDD
                 if 2 * (mcount + 1) > len(mkey):
                     mkey, mval = regrow_memo(mkey, mval)
@@ -206,119 +197,108 @@ def apply(
                 mcount += 1
         elif o == PRODUCT:
             if st == 0:
-                if f == EMPTY or g == EMPTY or least(node, f) + least(node, g) > lim:
-                    r = EMPTY  # (every union too long)
+                if f == EMPTY or g == EMPTY or lim < 0:
+                    r = EMPTY
                 elif f == BASE and g == BASE:
                     r = BASE
                 else:
-                    if node[f, VAR] > node[g, VAR] or (node[f, VAR] == node[g, VAR] and f > g):
+                    if var[f] > var[g] or (var[f] == var[g] and f > g):
                         f, g = g, f
                         fr[b + _F], fr[b + _G] = f, g
                     fr[b + _KEY] = cache_key(PRODUCT, f, lim)
-                    r = cache_get(cache, fr[b + _KEY], g)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], g)
                     if r < 0:
-                        if node[f, VAR] == node[g, VAR]:
-                            fr[b + _STAGE], co, cf, cg, cl = (
-                                1,
-                                PRODUCT,
-                                node[f, HI],
-                                node[g, HI],
-                                lim - 1,
-                            )
+                        if var[f] == var[g]:
+                            fr[b + _STAGE], co, cf, cg, cl = 1, PRODUCT, hi[f], hi[g], lim - 1
                         elif lim > 0:
-                            fr[b + _STAGE], co, cf, cg, cl = 7, PRODUCT, node[f, HI], g, lim - 1
+                            fr[b + _STAGE], co, cf, cg, cl = 7, PRODUCT, hi[f], g, lim - 1
                         else:
                             fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = (
                                 EMPTY,
                                 6,
                                 PRODUCT,
-                                node[f, LO],
+                                lo[f],
                                 g,
                                 lim,
                             )
             elif st == 1:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = (
-                    ret,
-                    2,
-                    PRODUCT,
-                    node[f, HI],
-                    node[g, LO],
-                    lim - 1,
-                )
+                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 2, PRODUCT, hi[f], lo[g], lim - 1
             elif st == 2:
                 fr[b + _STAGE], co, cf, cg = 3, UNION, fr[b + _T], ret
             elif st == 3:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = (
-                    ret,
-                    4,
-                    PRODUCT,
-                    node[f, LO],
-                    node[g, HI],
-                    lim - 1,
-                )
+                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 4, PRODUCT, lo[f], hi[g], lim - 1
             elif st == 4:
                 fr[b + _STAGE], co, cf, cg = 5, UNION, fr[b + _T], ret
             elif st == 5:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = (
-                    ret,
-                    6,
-                    PRODUCT,
-                    node[f, LO],
-                    node[g, LO],
-                    lim,
-                )
+                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 6, PRODUCT, lo[f], lo[g], lim
             elif st == 7:
-                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 6, PRODUCT, node[f, LO], g, lim
+                fr[b + _T], fr[b + _STAGE], co, cf, cg, cl = ret, 6, PRODUCT, lo[f], g, lim
             else:  # 6
-                r = make(node, unique, meta, node[f, VAR], fr[b + _T], ret)
-                cache_put(cache, meta, fr[b + _KEY], g, r)
+                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], g, r)
         elif o == TRUNCATE:
             if st == 0:
-                if most(node, f) <= min(lim, ORDER_CAP - 1):  # (a saturated order is unknown)
+                if f <= BASE:
                     r = f
                 elif lim <= 0:
-                    r = BASE if least(node, f) == 0 else EMPTY
+                    r = BASE if empty[f] else EMPTY
                 else:
                     fr[b + _KEY] = cache_key(TRUNCATE, f, lim)
-                    r = cache_get(cache, fr[b + _KEY], 0)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], 0)
                     if r < 0:
-                        fr[b + _STAGE], co, cf, cl = 1, TRUNCATE, node[f, HI], lim - 1
+                        fr[b + _STAGE], co, cf, cl = 1, TRUNCATE, hi[f], lim - 1
             elif st == 1:
-                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 2, TRUNCATE, node[f, LO], lim
+                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 2, TRUNCATE, lo[f], lim
             else:
-                r = make(node, unique, meta, node[f, VAR], fr[b + _T], ret)
-                cache_put(cache, meta, fr[b + _KEY], 0, r)
+                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
+        elif o == MIN_ORDER:
+            if st == 0:
+                if f == EMPTY:
+                    r = MAX_LIMIT
+                elif f == BASE:
+                    r = 0
+                else:
+                    fr[b + _KEY] = cache_key(MIN_ORDER, f, 0)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], 0)
+                    if r < 0:
+                        fr[b + _STAGE], co, cf = 1, MIN_ORDER, hi[f]
+            elif st == 1:
+                fr[b + _T], fr[b + _STAGE], co, cf = ret + 1, 2, MIN_ORDER, lo[f]
+            else:
+                r = min(fr[b + _T], ret)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], 0, r)
         else:  # SUBSTITUTE
             if st == 0:
                 if lim < 0:
                     r = EMPTY
                 elif f <= BASE:
                     r = f
-                elif node[f, VAR] > proxy:  # no proxy below: only the truncation is left
+                elif var[f] > proxy:  # no proxy below: only the truncation is left
                     fr[b + _OP] = TRUNCATE
                     continue
                 else:
                     fr[b + _KEY] = cache_key(SUBSTITUTE, f, lim)
-                    r = cache_get(cache, fr[b + _KEY], gen)
+                    r = cache_get(key1, key2, value, fr[b + _KEY], gen)
                     if r < 0:
-                        if node[f, VAR] == proxy:
-                            fr[b + _STAGE], co, cf, cl = 1, SUBSTITUTE, node[f, HI], lim - gmin
+                        if var[f] == proxy:
+                            fr[b + _STAGE], co, cf, cl = 1, SUBSTITUTE, hi[f], lim - gmin
                         else:
-                            fr[b + _STAGE], co, cf, cl = 5, SUBSTITUTE, node[f, HI], lim - 1
+                            fr[b + _STAGE], co, cf, cl = 5, SUBSTITUTE, hi[f], lim - 1
             elif st == 1:
                 fr[b + _STAGE], co, cf, cg, cl = 2, PRODUCT, ret, gsub, lim
             elif st == 2:
-                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 3, SUBSTITUTE, node[f, LO], lim
+                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 3, SUBSTITUTE, lo[f], lim
             elif st == 3:
                 fr[b + _STAGE], co, cf, cg = 4, UNION, fr[b + _T], ret
             elif st == 4:
                 r = ret
-                cache_put(cache, meta, fr[b + _KEY], gen, r)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], gen, r)
             elif st == 5:
-                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 6, SUBSTITUTE, node[f, LO], lim
+                fr[b + _T], fr[b + _STAGE], co, cf, cl = ret, 6, SUBSTITUTE, lo[f], lim
             else:
-                r = make(node, unique, meta, node[f, VAR], fr[b + _T], ret)
-                cache_put(cache, meta, fr[b + _KEY], gen, r)
+                r = make(var, hi, lo, unique, meta, empty, var[f], fr[b + _T], ret)
+                cache_put(key1, key2, value, meta, fr[b + _KEY], gen, r)
         if co > 0:
             b += 7
             if b == len(fr):
@@ -328,7 +308,7 @@ def apply(
         elif r >= 0:
             ret = r
             b -= 7
-    return int(ret), (node, unique, cache, meta)
+    return int(ret), (var, hi, lo, unique, key1, key2, value, meta, empty)
 
 
 @njit(cache=True)
@@ -340,31 +320,32 @@ def _pow2(n: int) -> int:
 
 
 @njit(cache=True)
-def grow(node: Any, n: int) -> tuple[Any, Any]:
-    """The node table doubled (the first n nodes copied) and a unique table for it."""
-    cap = 2 * len(node)
-    out = np.empty((cap, 4), np.int32)
-    out[:n] = node[:n]
+def grow(var: Any, hi: Any, lo: Any, empty: Any, n: int) -> tuple[Any, Any, Any, Any, Any]:
+    """The node arrays doubled (the first n nodes copied) and a unique table for them."""
+    cap = 2 * len(var)
+    nv, nh, nl = np.empty(cap, np.int32), np.empty(cap, np.int32), np.empty(cap, np.int32)
+    ne = np.zeros(cap, np.int8)
+    nv[:n], nh[:n], nl[:n], ne[:n] = var[:n], hi[:n], lo[:n], empty[:n]
     unique = np.full(2 * cap, -1, np.int32)
     mask = len(unique) - 1
     for a in range(2, n):
-        i = mix(mix(out[a, VAR], out[a, HI]), out[a, LO]) & mask
+        i = mix(mix(nv[a], nh[a]), nl[a]) & mask
         while unique[i] >= 0:
             i = (i + 1) & mask
         unique[i] = a
-    return out, unique
+    return nv, nh, nl, unique, ne
 
 
 @njit(cache=True)
-def regrow_cache(cache: Any, size: int) -> Any:
+def regrow_cache(key1: Any, key2: Any, value: Any, size: int) -> tuple[Any, Any, Any]:
     """A computed table of ``size`` entries holding the entries of the old one."""
-    out = np.full((size, 2), -1, np.int64)
+    k1, k2, v = np.full(size, -1, np.int64), np.full(size, -1, np.int64), np.zeros(size, np.int32)
     mask = size - 1
-    for j in range(len(cache)):
-        if cache[j, 0] >= 0:
-            i = mix(cache[j, 0], cache[j, 1] >> 32) & mask
-            out[i, 0], out[i, 1] = cache[j, 0], cache[j, 1]
-    return out
+    for j in range(len(key1)):
+        if key1[j] >= 0:
+            i = mix(key1[j], key2[j]) & mask
+            k1[i], k2[i], v[i] = key1[j], key2[j], value[j]
+    return k1, k2, v
 
 
 @njit(cache=True)
@@ -384,6 +365,7 @@ def regrow_memo(mkey: Any, mval: Any) -> tuple[Any, Any]:
 __all__ = [
     "MINIMAL",
     "MINSOL",
+    "MIN_ORDER",
     "PRODUCT",
     "SUBSTITUTE",
     "TRUNCATE",

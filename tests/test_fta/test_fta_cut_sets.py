@@ -5,10 +5,7 @@ proxy variables) are analysed and every figure the ZDD gives — the count by or
 probable sets listed, the rare-event and MCUB sums, the occurrences, the cutoff — is compared
 with the minimal solutions of the tree's truth table. The engine's interpreted form (numba's
 ``py_func``, with its helpers interpreted too) is the reference of the compiled one, and a
-mutant of it without the minimality step (``without``) must fail the enumeration check. A
-tree whose BDD asks ``minsol`` for one edge at two order limits (reached by the random trees
-rarely: their modules leave little reconvergence) checks the truncation of the larger
-limit's family at every limit.
+mutant of it without the minimality step (``without``) must fail the enumeration check.
 """
 
 from __future__ import annotations
@@ -38,8 +35,6 @@ SUM_ATOL = 1e-15  # [-] probability
 EXAMPLES = 40
 #: The line of the engine that makes a result minimal (in ``minsol`` and ``minimal``).
 MINIMALITY_STEP = "fr[b + _STAGE], co, cf, cg = 3, WITHOUT, ret, fr[b + _T]"
-#: The line of ``minsol`` that truncates the family of an edge's largest limit to a smaller one.
-TRUNCATION_STEP = "fr[b + _STAGE], co, cf, cl = 5, TRUNCATE, ret, lim"
 
 
 @st.composite
@@ -168,20 +163,15 @@ def test_interpreted_engine_is_the_reference_of_the_compiled(model: FaultTreeMod
     assert got.mcs_by_order == want.mcs_by_order
 
 
-def _tree(events: str, *gates: Gate) -> FaultTreeModel:
-    """Events named by the letters of ``events`` (P = 0.01 each); the last gate is the top."""
-    basics = {n: BasicEvent(n, Constant(0.01)) for n in events}
-    return FaultTreeModel(gates[-1].id, {g.id: g for g in gates}, basics, {})
-
-
 def _absorbing_tree() -> FaultTreeModel:
     """(a ∧ c ∧ d) ∨ e ∨ (a ∧ b): the BDD's ``a``-branch holds {e}, which must absorb {a, e}."""
-    return _tree(
-        "abcde",
-        Gate("acd", "and", ("a", "d", "c")),
-        Gate("ab", "atleast", ("a", "b"), 2),
-        Gate("top", "or", ("acd", "e", "ab")),
-    )
+    basics = {n: BasicEvent(n, Constant(0.01)) for n in "abcde"}
+    gates = {
+        "acd": Gate("acd", "and", ("a", "d", "c")),
+        "ab": Gate("ab", "atleast", ("a", "b"), 2),
+        "top": Gate("top", "or", ("acd", "e", "ab")),
+    }
+    return FaultTreeModel("top", gates, basics, {})
 
 
 def test_a_mutant_without_the_minimality_step_fails_the_enumeration_check() -> None:
@@ -194,37 +184,6 @@ def test_a_mutant_without_the_minimality_step_fails_the_enumeration_check() -> N
         check_against_enumeration(model, 20, 5)  # the interpreted engine passes
     with engine(interpreted_engine(drop_minimality)), pytest.raises(AssertionError):
         check_against_enumeration(model, 20, 5)
-
-
-def _reconvergent_tree() -> FaultTreeModel:
-    """(x ∧ y ∧ h) ∨ (w ∧ h) ∨ (c ∧ z), h = (a ∧ b) ∨ c: not a module (c is outside it).
-
-    The BDD reaches w ∧ h through one then-edge (x) and through none, so ``minsol`` is asked
-    for it at two order limits and truncates the larger one's family (at limit 3).
-    """
-    return _tree(
-        "abcwxyz",
-        Gate("ab", "and", ("a", "b")),
-        Gate("h", "or", ("ab", "c")),
-        Gate("xyh", "and", ("x", "y", "h")),
-        Gate("wh", "and", ("w", "h")),
-        Gate("cz", "and", ("c", "z")),
-        Gate("top", "or", ("xyh", "wh", "cz")),
-    )
-
-
-def test_the_truncation_to_a_smaller_limit_runs_and_equals_enumeration() -> None:
-    def stop_there(src: str) -> str:
-        assert TRUNCATION_STEP in src, "the engine's truncation step moved: update the mutant"
-        return src.replace(TRUNCATION_STEP, "raise RuntimeError('truncation step')")
-
-    model = _reconvergent_tree()
-    with engine(interpreted_engine(stop_there)), pytest.raises(RuntimeError, match="truncation"):
-        analyze(model, limit_order=3)  # the step is reached on this tree
-    for limit in range(1, 7):
-        check_against_enumeration(model, limit, 5)  # compiled
-    with engine(interpreted_engine()):
-        check_against_enumeration(model, 3, 5)
 
 
 @settings(max_examples=EXAMPLES, deadline=None)

@@ -58,7 +58,7 @@ LATE = {("puma560-paper", "torque_loss")}
 def test_a_fault_of_each_channel_is_detected_in_time(arm: str, kind: str) -> None:
     from sim.evidence import FaultRun, run_fault
 
-    record = run_fault(FaultRun(0, kind, 0, (), arm))
+    record = run_fault(FaultRun(0, kind, 0, (), robot=arm))
     assert record["robot"] == arm
     assert record["detection"] == "in_time", record["events"]
 

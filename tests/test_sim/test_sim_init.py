@@ -63,4 +63,12 @@ def test_init_refuses_a_folder_in_use_and_an_unknown_task(
     assert main(["init", str(tmp_path / "used")]) == 2
     assert "exists and is not empty" in capsys.readouterr().err
     assert main(["init", str(tmp_path / "new"), "--task", "paper-sqare"]) == 2
-    assert "--task='paper-sqare': unknown task; valid: paper-circle" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "--task='paper-sqare'" in err and "cylinder-line, paper-circle, polish-raster" in err
+
+
+def test_init_takes_any_built_in_task(tmp_path: Path) -> None:
+    folder = tmp_path / "cell"
+    assert main(["init", str(folder), "--robot", "ur5e", "--task", "cylinder-line"]) == 0
+    analysis = store.load(folder).analysis
+    assert analysis is not None and "cylinder-line" in analysis.title

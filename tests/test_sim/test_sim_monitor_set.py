@@ -51,17 +51,19 @@ def _config(mset: object, monitor_id: str) -> object:
 
 
 def test_the_set_carries_every_record_limit_and_the_integrity_monitor_last() -> None:
-    mset = monitor_set(ROBOT)
+    mset = monitor_set(ROBOT, channels=2)
     records = store.load(OWN)
     active = {f.monitor_id for f in records.safety_functions if f.active and f.monitor_id}
     assert {m.monitor_id for m in mset} == active
+    channel_checks = {"encoder_cross", "force_cross", "drive_feedback"}  # two-channel mode only
+    assert {m.monitor_id for m in monitor_set(ROBOT)} == active - channel_checks
     assert mset.monitors[0].monitor_id == "finite_values"
     assert mset.monitors[-1].monitor_id == INTEGRITY
     sf = records.safety_function("SF-CONTACT-FORCE")
     stated = {p.name: p.value for p in sf.parameters}
     assert _config(mset, "contact_force").max_force == stated["max_force"]  # type: ignore[attr-defined]
     assert mset.fingerprint == limits_fingerprint(mset.limits)
-    assert monitor_set(ROBOT).fingerprint == mset.fingerprint  # stable across builds
+    assert monitor_set(ROBOT, channels=2).fingerprint == mset.fingerprint  # stable across builds
 
 
 def test_robot_limits_come_from_the_robot_and_reduced_speed_from_the_record() -> None:

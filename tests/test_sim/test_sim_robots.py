@@ -130,7 +130,7 @@ def test_a_zero_tool_offset_is_a_valid_arm_in_the_closed_loop(name: str) -> None
     plant, task = setup("modified-hybrid", arm)
     assert site_for(arm) != PUMA_SITE  # the paper's site is for the built-in 0.1 m tool
     controller: Any = make_scheme("modified-hybrid", plant.robot, **scheme_settings(task))
-    trace = simulate(plant, controller, task, 0.3)
+    trace = simulate(plant, controller, task, 0.8)  # the found site's approach: 0.5 s
     np.testing.assert_allclose(
         trace.tool_pos[0], arm.fk(trace.q[1])[:3, 3], atol=TOOL_POSE_ATOL, rtol=0.0
     )
