@@ -43,7 +43,7 @@ def _tcp_limit(design: Any) -> float:
 def _stop_follows_position_bound(closed_loop: Any, outcome: Any, design: Any) -> None:
     # the promise the guard makes: its implemented bound, never looser than the design's
     bound = min(
-        design.parameter("SF-CART-ERROR", "max_position_error"),
+        design.parameter("SF-CART-ERROR", "max_position"),
         closed_loop.monitor_config("cartesian_error").max_position,
     )
     response_s = design.response_time("SF-CART-ERROR")
